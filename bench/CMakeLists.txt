@@ -17,3 +17,8 @@ set_target_properties(fmm_tool PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINAR
 add_executable(wall_sweep ${CMAKE_CURRENT_SOURCE_DIR}/wall_sweep.cpp)
 target_link_libraries(wall_sweep PRIVATE pedroute_lib)
 set_target_properties(wall_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Fundamental diagram in a periodic corridor (docs/simulation.md, "Fundamental diagram").
+add_executable(fd_sweep ${CMAKE_CURRENT_SOURCE_DIR}/fd_sweep.cpp)
+target_link_libraries(fd_sweep PRIVATE pedroute_lib)
+set_target_properties(fd_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -33,6 +33,7 @@ struct Settings {
                                         {"wall_range", str(SocialForceParams{}.wall_range)},
                                         {"wall_w", SocialForceParams{}.wall_anisotropy ? "1" : "0"},
                                         {"use_mean", "1"},
+                                        {"search_radius", str(SocialForceParams{}.search_radius)},
                                         {"r_min", str(PedestrianType{}.radius_min)},
                                         {"r_max", str(PedestrianType{}.radius_max)},
                                         {"seeds", "3"},
@@ -46,6 +47,7 @@ void apply(const Settings& s, Scenario& sc) {
     p.a_wall = s.num("a_wall"), p.b_wall = s.num("b_wall"), p.wall_range = s.num("wall_range");
     p.wall_anisotropy = s.num("wall_w") != 0.0;
     p.use_mean = s.num("use_mean") != 0.0;  // diagnostics only: the reference model has it on
+    p.search_radius = s.num("search_radius");
   };
   set(sc.model.params);
   for (PedestrianType& t : sc.model.types) {

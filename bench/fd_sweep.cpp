@@ -1,0 +1,53 @@
+// Fundamental-diagram sweep in a periodic corridor (tests/support/periodic_corridor.hpp): prints one CSV
+// row per density with the speed, Weidmann's speed and the deviation, mean over seeds.
+//
+//   fd_sweep [width=3] [length=60] [seeds=3] [rho=0.5,1,1.5,2,2.5,3,4] [v0=1.34] [v0_sd=0.26]
+//            [r_min=0.2] [r_max=0.25] [a_wall=] [b_wall=] [noise=] [warmup=40] [measure=40]
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <string>
+#include <string_view>
+
+#include "../tests/support/periodic_corridor.hpp"
+
+int main(int argc, char** argv) {
+  using namespace pedroute;
+  std::map<std::string, std::string> kv{{"width", "3"},    {"length", "60"}, {"seeds", "3"},
+                                        {"rho", "0.5,1,1.5,2,2.5,3,4"},     {"v0", "1.34"},
+                                        {"v0_sd", "0.26"}, {"r_min", "0.2"}, {"r_max", "0.25"},
+                                        {"warmup", "40"},  {"measure", "40"}};
+  SocialForceParams p;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    const auto eq = a.find('=');
+    if (eq == std::string_view::npos) return std::fprintf(stderr, "fd_sweep: bad argument '%s'\n", argv[i]), 2;
+    const std::string key(a.substr(0, eq)), val(a.substr(eq + 1));
+    if (key == "a_wall") p.a_wall = std::stod(val);
+    else if (key == "b_wall") p.b_wall = std::stod(val);
+    else if (key == "noise") p.noise = std::stod(val);
+    else if (key == "search_radius") p.search_radius = std::stod(val);
+    else if (kv.count(key)) kv[key] = val;
+    else return std::fprintf(stderr, "fd_sweep: unknown argument '%s'\n", argv[i]), 2;
+  }
+  test::PeriodicCorridor c;
+  c.width_m = std::stod(kv["width"]), c.length_m = std::stod(kv["length"]);
+  c.v0_mean = std::stod(kv["v0"]), c.v0_sd = std::stod(kv["v0_sd"]);
+  c.radius_min = std::stod(kv["r_min"]), c.radius_max = std::stod(kv["r_max"]);
+  c.warmup_s = std::stod(kv["warmup"]), c.measure_s = std::stod(kv["measure"]);
+  const int seeds = std::stoi(kv["seeds"]);
+  std::printf("width_m,rho,speed,speed_min,speed_max,weidmann,deviation_pct,flow_per_m\n");
+  std::stringstream list(kv["rho"]);
+  for (std::string r; std::getline(list, r, ',');) {
+    const double rho = std::stod(r);
+    double sum = 0, lo = 1e9, hi = -1e9, dens = 0;
+    for (int s = 1; s <= seeds; ++s) {
+      const test::FdPoint f = test::periodic_fd(rho, static_cast<std::uint64_t>(s), p, c);
+      sum += f.speed / seeds, lo = std::min(lo, f.speed), hi = std::max(hi, f.speed), dens = f.density;
+    }
+    const double w = test::weidmann_speed(dens);
+    std::printf("%.1f,%.3f,%.3f,%.3f,%.3f,%.3f,%+.1f,%.3f\n", c.width_m, dens, sum, lo, hi, w, 100.0 * (sum / w - 1.0), sum * dens);
+    std::fflush(stdout);
+  }
+  return 0;
+}
