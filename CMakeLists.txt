@@ -26,15 +26,22 @@ find_package(TBB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
+# Distributed replications (src/distributed/): Open MPI from Debian; the binary runs without mpirun too.
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 # One library; each folder of src/ is a module (see its header comments).
 file(GLOB_RECURSE PEDROUTE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+# src/distributed is its own library: only it sees MPI's headers and flags.
+list(FILTER PEDROUTE_SOURCES EXCLUDE REGEX "/src/distributed/")
+add_library(pedroute_distributed STATIC ${CMAKE_SOURCE_DIR}/src/distributed/ranks.cpp)
+target_include_directories(pedroute_distributed PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(pedroute_distributed PRIVATE MPI::MPI_CXX)
 add_library(pedroute_lib STATIC ${PEDROUTE_SOURCES})
 target_include_directories(pedroute_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # No code reads errno after a math call; without it GCC inlines sqrt without a libm fallback branch.
 target_compile_options(pedroute_lib PRIVATE -fno-math-errno)
 target_link_libraries(pedroute_lib
-  PUBLIC fmt::fmt TBB::tbb Threads::Threads
+  PUBLIC fmt::fmt TBB::tbb Threads::Threads pedroute_distributed
   PRIVATE Boost::headers nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::CAIRO)
 
 file(GLOB PEDROUTE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/pedroute/*.cpp)

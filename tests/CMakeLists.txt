@@ -22,3 +22,8 @@ if(VALIDATION_SOURCES)
   add_dependencies(pedroute_validation_tests pedroute)
   gtest_discover_tests(pedroute_validation_tests PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)
 endif()
+
+# Distributed replications under mpirun: outputs identical to one process (tests/mpi/).
+add_test(NAME mpi_replications_identical
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_identical.sh $<TARGET_FILE:pedroute> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
+set_tests_properties(mpi_replications_identical PROPERTIES LABELS "validation;mpi" TIMEOUT 600)

@@ -14,6 +14,7 @@
 #include "assign/assignment_output.hpp"
 #include "assign/simulation_costs.hpp"
 #include "commands.hpp"
+#include "rank_output.hpp"
 #include "io/progress.hpp"
 #include "io/scenario.hpp"
 #include "routes/route_output.hpp"
@@ -86,7 +87,8 @@ void add_assign_command(CLI::App& app) {
 
     const World world = build_world(std::move(scenario));
     const RunFunction run = simulation_run_function(world, group, RunOptions{});
-    const std::filesystem::path out(args->out);
+    const RankOutput rank_out(args->out);  // rank 0 writes; other MPI ranks write to scratch
+    const std::filesystem::path& out = rank_out.path();
     std::map<std::string, AssignmentResult> results;
     const std::vector<std::string> inits =
         args->init == "both" ? std::vector<std::string>{"equal", "shortest-97"} : std::vector<std::string>{args->init};

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "rank_output.hpp"
 #include "io/files.hpp"
 #include "io/progress.hpp"
 #include "study/calibration.hpp"
@@ -62,10 +63,11 @@ void add_calibrate_command(CLI::App& app) {
     md << fmt::format("\nBest (lowest worse-of-both error): w_s = {:g} m, w_d = {:g} m ({:+.1f} % / {:+.1f} %){}.\n",
                       best.dimensions.door_single_m, best.dimensions.door_double_m, 100 * best.error_average,
                       100 * best.error_last, best.score() <= target.tolerance ? ", within tolerance" : ", NOT within tolerance");
-    const std::filesystem::path out(args->out);
+    const RankOutput rank_out(args->out);  // rank 0 writes; other MPI ranks write to scratch
+    const std::filesystem::path& out = rank_out.path();
     write_file_atomically(out / "sweep.csv", csv.str());
     write_file_atomically(out / "sweep.md", md.str());
-    if (!args->write_scenario.empty())
+    if (!args->write_scenario.empty() && world_ranks().root())
       write_file_atomically(args->write_scenario, scenario_to_json(case_study_scenario(best.dimensions)));
     fmt::print("{}", md.str());
   });

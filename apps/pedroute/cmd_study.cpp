@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "rank_output.hpp"
 #include "study/study.hpp"
 
 namespace pedroute::cli {
@@ -20,7 +21,10 @@ void add_study_command(CLI::App& app) {
   cmd->add_option("--replications", options->assignment_replications,
                   "replications per assignment iteration (default: the scenario's)");
   cmd->callback([=] {
-    options->out = *out;
+    const RankOutput rank_out(*out);  // rank 0 writes; other MPI ranks write to scratch
+    options->out = rank_out.path();
+    // Under mpirun every rank must take the same path through the stages, so nothing is resumed.
+    options->resume = world_ranks().size == 1;
     run_study(load_scenario(*scenario), *options);
     fmt::print("study written to {}/ (report.html, report.md, table1.json, ...)\n", *out);
   });

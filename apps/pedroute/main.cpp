@@ -4,9 +4,17 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "distributed/ranks.hpp"
 #include "io/scenario.hpp"
 
 int main(int argc, char** argv) {
+  // Under mpirun: every rank runs the command, replications are split between them, and only rank 0
+  // prints (the others' output would repeat it) and writes (apps/pedroute/rank_output.hpp).
+  const pedroute::MpiSession mpi(argc, argv);
+  const pedroute::Ranks ranks = pedroute::world_ranks();
+  if (!ranks.root()) {
+    if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) return 1;
+  }
   CLI::App app{"pedroute: pedestrian microsimulation with travel-time route assignment"};
   app.require_subcommand(1);
   pedroute::cli::add_version_command(app);
@@ -28,6 +36,12 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());
+    // Bad input fails on every rank alike (above); anything else may have hit one rank only,
+    // and the others would wait for it forever.
+    if (ranks.size > 1) {
+      std::fflush(stderr);
+      pedroute::MpiSession::abort(1);
+    }
     return 1;
   }
   return 0;

@@ -12,6 +12,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "distributed/ranks.hpp"
+
 namespace pedroute {
 
 namespace {
@@ -280,6 +282,21 @@ std::vector<double> next_shares(AssignmentMethod method, const MethodParameters&
   return p;
 }
 
+namespace {
+
+// Wire form of one replication's costs (distributed/wire.hpp), doubles bit for bit.
+void encode_route_costs(WireWriter& w, const RouteCosts& c) {
+  w.f64s(c.mean_travel_time_s), w.i64s(c.arrived), w.f64(c.mean_global_s), w.f64(c.last_arrival_s);
+}
+
+RouteCosts decode_route_costs(WireReader& r) {
+  RouteCosts c;
+  c.mean_travel_time_s = r.f64s(), c.arrived = r.i64s(), c.mean_global_s = r.f64(), c.last_arrival_s = r.f64();
+  return c;
+}
+
+}  // namespace
+
 AssignmentResult assign(const AssignmentSettings& settings, int total_pedestrians, int n_routes,
                         std::vector<double> initial, const RunFunction& run, std::uint64_t base_seed,
                         int threads, const ProgressCallback& progress, const MethodParameters& parameters) {
@@ -304,6 +321,7 @@ AssignmentResult assign(const AssignmentSettings& settings, int total_pedestrian
   else apply_floor(shares, total_pedestrians > 0 ? static_cast<double>(min_count) / total_pedestrians : 0.0);
 
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  const Ranks ranks = world_ranks();
   MethodState state;
   int gap_streak = 0;
   const int R = settings.replications;
@@ -315,13 +333,16 @@ AssignmentResult assign(const AssignmentSettings& settings, int total_pedestrian
 
     // Each replication writes its own slot; pooling runs in index order, so the result does not
     // depend on the number of threads.
+    // Under mpirun this rank runs its share of the replications; share_results then gives every
+    // rank all of them, so every rank updates the shares identically (only rank 0 writes them).
     std::vector<RouteCosts> runs(R);
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<int>(0, R, 1), [&](const tbb::blocked_range<int>& range) {
         for (int i = range.begin(); i != range.end(); ++i)
-          runs[i] = run(rec.counts, replication_seed(base_seed, k, i, parameters.common_random_numbers));
+          if (ranks.owns(i)) runs[i] = run(rec.counts, replication_seed(base_seed, k, i, parameters.common_random_numbers));
       });
     });
+    share_results<RouteCosts>(runs, ranks, encode_route_costs, decode_route_costs);
     const RouteCosts pooled = pool_replications(runs, n_routes);
     rec.mean_travel_time_s = pooled.mean_travel_time_s;
     rec.arrived = pooled.arrived;

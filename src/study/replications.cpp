@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "distributed/ranks.hpp"
 #include "study/tail_diagnostics.hpp"
 
 namespace pedroute {
@@ -63,13 +64,38 @@ ColumnResult reduce_column(std::vector<RunSummary> runs) {
   return c;
 }
 
+namespace {
+
+// Wire form of a run's summary (distributed/wire.hpp): every field, doubles bit for bit.
+void encode_run_summary(WireWriter& w, const RunSummary& s) {
+  w.u64(s.seed), w.i64(s.created), w.i64(s.arrived), w.u64(s.timed_out ? 1 : 0);
+  w.f64(s.mean_travel_time_s), w.f64(s.last_arrival_s), w.f64(s.mean_measured_travel_time_s);
+  w.i64s(s.line_totals);
+  w.f64(s.speed_arrival_correlation), w.f64(s.last_decile_speed_ratio);
+}
+
+RunSummary decode_run_summary(WireReader& r) {
+  RunSummary s;
+  s.seed = r.u64(), s.created = static_cast<int>(r.i64()), s.arrived = static_cast<int>(r.i64());
+  s.timed_out = r.u64() != 0;
+  s.mean_travel_time_s = r.f64(), s.last_arrival_s = r.f64(), s.mean_measured_travel_time_s = r.f64();
+  s.line_totals = r.i64s();
+  s.speed_arrival_correlation = r.f64(), s.last_decile_speed_ratio = r.f64();
+  return s;
+}
+
+}  // namespace
+
 ColumnResult run_replications(const World& world, const RunOptions& base, int runs, std::uint64_t first_seed,
                               int threads, const std::function<void()>& on_run_done) {
   ColumnResult column;
   column.runs.resize(static_cast<std::size_t>(runs));
+  // Under mpirun this rank runs its share of the seeds; share_results then gives every rank all runs.
+  const Ranks ranks = world_ranks();
   tbb::task_arena arena(std::max(1, threads));
   arena.execute([&] {
     tbb::parallel_for(0, runs, [&](int r) {
+      if (!ranks.owns(r)) return;
       RunOptions options = base;
       options.seed = first_seed + static_cast<std::uint64_t>(r);
       options.threads = 1;
@@ -78,6 +104,7 @@ ColumnResult run_replications(const World& world, const RunOptions& base, int ru
       if (on_run_done) on_run_done();
     });
   });
+  share_results<RunSummary>(column.runs, ranks, encode_run_summary, decode_run_summary);
   return reduce_column(std::move(column.runs));
 }
 

@@ -16,6 +16,7 @@
 #include "assign/assignment.hpp"
 #include "assign/assignment_output.hpp"
 #include "assign/simulation_costs.hpp"
+#include "distributed/ranks.hpp"
 #include "io/files.hpp"
 #include "io/progress.hpp"
 #include "io/results.hpp"
@@ -41,7 +42,7 @@ std::uint64_t fnv1a(const std::string& text) {
 // Finished stages live in <partial>/cache/<stage>.json, valid only under the same key.
 class StageCache {
  public:
-  StageCache(fs::path dir, std::string key) : dir_(std::move(dir)), key_(std::move(key)) {
+  StageCache(fs::path dir, std::string key, bool reuse) : dir_(std::move(dir)), key_(std::move(key)), reuse_(reuse) {
     fs::create_directories(dir_);
     const fs::path key_file = dir_ / "key";
     std::string old;
@@ -53,7 +54,7 @@ class StageCache {
   }
   std::optional<json> get(const std::string& stage) const {
     const fs::path p = dir_ / (stage + ".json");
-    if (!fs::exists(p)) return std::nullopt;
+    if (!reuse_ || !fs::exists(p)) return std::nullopt;
     return json::parse(read_file(p));
   }
   void put(const std::string& stage, const json& value) const {
@@ -63,6 +64,7 @@ class StageCache {
  private:
   fs::path dir_;
   std::string key_;
+  bool reuse_;  // false: stages are still cached for a later run, never read back
 };
 
 json nan_to_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
@@ -165,7 +167,7 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
   fs::create_directories(partial);
   const std::string key = fmt::format("{:016x} runs={} seed={} replications={} v2", fnv1a(scenario_to_json(scenario)),
                                       options.runs, options.seed, options.assignment_replications);
-  const StageCache cache(partial / "cache", key);
+  const StageCache cache(partial / "cache", key, options.resume);
   std::mutex progress_mutex;
 
   // 1. Routes (seed §2, Fig. 6), cut on the fields pedestrians walk by.
@@ -208,9 +210,16 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
     return result;
   };
   AssignmentResult equal, shortest;
-  tbb::task_arena(std::max(1, threads)).execute([&] {
-    tbb::parallel_invoke([&] { equal = assignment("equal"); }, [&] { shortest = assignment("shortest-97"); });
-  });
+  if (world_ranks().size > 1) {
+    // Under mpirun the ranks exchange every iteration's replications from this thread (MPI is
+    // initialised for the main thread only), so the two starts run one after the other.
+    equal = assignment("equal");
+    shortest = assignment("shortest-97");
+  } else {
+    tbb::task_arena(std::max(1, threads)).execute([&] {
+      tbb::parallel_invoke([&] { equal = assignment("equal"); }, [&] { shortest = assignment("shortest-97"); });
+    });
+  }
   assignment_progress.finish();
   write_iterations_csv(partial / "assignment_equal.csv", equal);
   write_iterations_csv(partial / "assignment_shortest-97.csv", shortest);

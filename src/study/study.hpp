@@ -17,6 +17,7 @@ struct StudyOptions {
   int threads = 0;          // 0: all cores; results do not depend on it
   std::uint64_t seed = 1;   // first seed; runs use seed, seed + 1, ...
   int assignment_replications = 0;  // 0: the scenario's assignment.replications
+  bool resume = true;       // reuse finished stages of an interrupted study (off under mpirun)
 };
 
 // The seed's Table 1 as published (mean ± sd over 100 runs, seconds).
