@@ -33,6 +33,8 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 file(GLOB_RECURSE PEDROUTE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 # src/distributed is its own library: only it sees MPI's headers and flags.
 list(FILTER PEDROUTE_SOURCES EXCLUDE REGEX "/src/distributed/")
+# Position-independent: the libraries also go into the Python module (python/).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_library(pedroute_distributed STATIC ${CMAKE_SOURCE_DIR}/src/distributed/ranks.cpp)
 target_include_directories(pedroute_distributed PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(pedroute_distributed PRIVATE MPI::MPI_CXX)
@@ -48,6 +50,14 @@ file(GLOB PEDROUTE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/pedrou
 add_executable(pedroute ${PEDROUTE_APP_SOURCES})
 target_link_libraries(pedroute PRIVATE pedroute_lib CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(pedroute PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Python module over the library (python/, docs/python.md). Debian's interpreter, not one found
+# earlier on PATH (a pyenv shim would lack Debian's NumPy and pybind11).
+if(EXISTS /usr/bin/python3 AND NOT DEFINED Python_EXECUTABLE)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+add_subdirectory(python)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -6,7 +6,7 @@ PEDROUTE := $(BUILD)/pedroute
 SCENARIO ?= scenarios/case-study.json
 OUT ?= out/case-study
 
-.PHONY: setup build test test-unit run bench clean
+.PHONY: setup build test test-unit run bench python clean
 setup:
 	@scripts/setup
 
@@ -22,6 +22,12 @@ test-unit: build
 
 run: build
 	$(PEDROUTE) study $(SCENARIO) --out $(OUT)
+
+# The Python module: build/release/python/pedroute*.so (docs/python.md); `make build` builds it too.
+python: setup
+	@cmake --preset release >/dev/null
+	@cmake --build --preset release -j $(JOBS) --target pedroute_python
+	@echo "PYTHONPATH=$(CURDIR)/$(BUILD)/python /usr/bin/python3"
 
 bench: build
 	$(BUILD)/pedroute_bench

@@ -27,3 +27,8 @@ endif()
 add_test(NAME mpi_replications_identical
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_identical.sh $<TARGET_FILE:pedroute> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
 set_tests_properties(mpi_replications_identical PROPERTIES LABELS "validation;mpi" TIMEOUT 600)
+
+# The Python API (python/, docs/python.md) with pytest, against Debian's python3.
+add_test(NAME python_api COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(python_api PROPERTIES LABELS "python;validation" TIMEOUT 900
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PEDROUTE_BIN=$<TARGET_FILE:pedroute>;PEDROUTE_SOURCE_DIR=${CMAKE_SOURCE_DIR}")

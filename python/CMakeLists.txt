@@ -1,0 +1,10 @@
+# The `pedroute` Python module (docs/python.md), built against Debian's python3 (pybind11-dev,
+# python3-numpy): `make python`, then PYTHONPATH=build/release/python.
+find_package(pybind11 CONFIG REQUIRED)
+pybind11_add_module(pedroute_python MODULE ${CMAKE_CURRENT_SOURCE_DIR}/module.cpp)
+set_target_properties(pedroute_python PROPERTIES OUTPUT_NAME pedroute LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+target_link_libraries(pedroute_python PRIVATE pedroute_lib)
+# pybind11's own headers trip -Wpedantic on GCC 12 in places; they are system headers here.
+target_include_directories(pedroute_python SYSTEM PRIVATE ${pybind11_INCLUDE_DIRS})
+add_custom_command(TARGET pedroute_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/pedroute.pyi ${CMAKE_BINARY_DIR}/python/pedroute.pyi)

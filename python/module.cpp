@@ -1,0 +1,317 @@
+// The `pedroute` Python module (pybind11): the pipeline with NumPy arrays instead of files.
+// Scenario → distance_field / routes → simulate. Long C++ work runs with the GIL released, so two
+// Python threads simulate concurrently; Ctrl-C interrupts a run (checked every output frame).
+// Names follow the CLI and docs/python.md.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "assign/assignment.hpp"
+#include "assign/simulation_costs.hpp"
+#include "field/distance_field.hpp"
+#include "field/grid.hpp"
+#include "geometry/geometry.hpp"
+#include "io/scenario.hpp"
+#include "routes/route_generator.hpp"
+#include "routes/route_output.hpp"
+#include "sim/simulation.hpp"
+#include "sim/world.hpp"
+
+namespace py = pybind11;
+using namespace pedroute;
+
+namespace {
+
+// Raised from FrameRecorder when Python has a pending signal (Ctrl-C): unwinds the run.
+struct Interrupted : std::runtime_error {
+  Interrupted() : std::runtime_error("interrupted") {}
+};
+
+// One row of the trajectory array (frame, time, id, x, y, vx, vy), as trajectories.csv has them.
+struct TrajectoryRow {
+  std::int64_t frame;
+  double time;
+  std::int64_t id;
+  double x, y, vx, vy;
+};
+
+// Records the frames a TrajectoryWriter at `fps` would write (every round(1/(fps·dt)) steps, frame
+// numbers counted at that rate), and gives Python a chance every frame: pending signals, a callback.
+class FrameRecorder final : public FrameSink {
+ public:
+  FrameRecorder(double fps, double dt, py::object callback, long callback_every)
+      : every_(std::max(1L, std::lround(1.0 / (fps * dt)))), callback_(std::move(callback)), callback_every_(callback_every) {}
+  bool wants(long step) const override { return step >= 0 && step % every_ == 0; }
+  void write(const AgentsView& a) override {
+    const long frame = a.frame / every_;
+    for (std::size_t k = 0; k < a.size(); ++k)
+      rows.push_back({frame, a.time_s, a.id[k], a.position[k].x, a.position[k].y, a.velocity[k].x, a.velocity[k].y});
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    if (!callback_.is_none() && callback_every_ > 0 && frame % callback_every_ == 0) callback_(frame, a.time_s, a.size());
+  }
+  std::vector<TrajectoryRow> rows;
+
+ private:
+  long every_;
+  py::object callback_;
+  long callback_every_;
+};
+
+py::object json_loads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
+std::string json_dumps(const py::object& o) { return py::module_::import("json").attr("dumps")(o).cast<std::string>(); }
+
+py::array_t<double> ring_array(const Ring& ring) {
+  py::array_t<double> a({static_cast<py::ssize_t>(ring.size()), py::ssize_t{2}});
+  auto m = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < ring.size(); ++i) m(i, 0) = ring[i].x, m(i, 1) = ring[i].y;
+  return a;
+}
+
+py::dict grid_dict(const GridSpec& s) {
+  py::dict d;
+  d["x0"] = s.x0, d["y0"] = s.y0, d["cell_size"] = s.h, d["nx"] = s.nx, d["ny"] = s.ny;
+  return d;
+}
+
+py::dict distance_field_py(const Scenario& scenario, const std::string& target, bool wall_penalty, int order) {
+  const Area* area = scenario.geometry.find_area(target);
+  if (!area) throw ScenarioError("<scenario>", "/geometry/areas", "no area named '" + target + "'");
+  DistanceField field;
+  GridSpec spec;
+  std::vector<std::uint8_t> walkable;
+  {
+    py::gil_scoped_release release;
+    const Grid grid = rasterise(scenario.geometry, scenario.grid.cell_size);
+    FastMarchingOptions options;
+    options.order = order;
+    const std::vector<double> speed =
+        wall_penalty ? static_field_speed(grid, wall_segments(scenario.geometry), scenario.grid) : std::vector<double>{};
+    options.speed = speed;
+    field = distance_to(grid, area->polygon, options);
+    spec = grid.spec;
+    walkable.assign(grid.walkable.begin(), grid.walkable.end());
+  }
+  py::array_t<double> values({static_cast<py::ssize_t>(spec.ny), static_cast<py::ssize_t>(spec.nx)});
+  std::memcpy(values.mutable_data(), field.values().data(), field.values().size() * sizeof(double));
+  py::array_t<bool> mask({static_cast<py::ssize_t>(spec.ny), static_cast<py::ssize_t>(spec.nx)});
+  for (std::size_t k = 0; k < walkable.size(); ++k) mask.mutable_data()[k] = walkable[k] != 0;
+  py::dict d;
+  d["values"] = values;  // [j, i]: distance at the centre of cell (i, j); +inf where unreachable
+  d["walkable"] = mask;
+  d["grid"] = grid_dict(spec);
+  d["target"] = target;
+  return d;
+}
+
+py::list routes_py(const Scenario& scenario) {
+  RouteSet set;
+  {
+    py::gil_scoped_release release;
+    RouteGeneratorSettings settings = scenario.routes;
+    settings.slice_m = std::min(settings.slice_m, settings.band_width_m);  // as `pedroute routes`
+    set = generate_scenario_routes(scenario, rasterise(scenario.geometry, scenario.grid.cell_size), settings);
+  }
+  py::list out;
+  for (const Route& r : set.routes) {
+    py::dict d;
+    d["name"] = r.name, d["origin"] = r.origin, d["destination"] = r.destination, d["areas"] = r.areas;
+    d["length_m"] = r.length_m;
+    py::list areas;
+    for (const std::string& name : r.areas) {
+      const IntermediateArea* a = set.find_area(name);
+      if (!a || a->polygons.empty()) continue;  // the destination is a scenario area
+      py::dict ad;
+      ad["name"] = a->name, ad["downstream"] = a->downstream, ad["level_m"] = a->level_m;
+      ad["wkt"] = to_wkt(a->polygons[0]);
+      ad["outline"] = ring_array(a->polygons[0].outer);
+      areas.append(ad);
+    }
+    d["intermediate_areas"] = areas;
+    out.append(d);
+  }
+  return out;
+}
+
+Scenario with_routes_py_nogil(const Scenario& scenario) {
+  Scenario out = scenario;
+  RouteGeneratorSettings settings = scenario.routes;
+  settings.slice_m = std::min(settings.slice_m, settings.band_width_m);
+  apply_routes(out, generate_scenario_routes(scenario, rasterise(scenario.geometry, scenario.grid.cell_size), settings));
+  return out;
+}
+
+Scenario with_routes_py(const Scenario& scenario) {
+  py::gil_scoped_release release;
+  return with_routes_py_nogil(scenario);
+}
+
+py::dict simulate_py(const Scenario& scenario, std::uint64_t seed, bool dynamic_potential, int threads, double fps,
+                     py::object callback, long callback_every) {
+  RunResult result;
+  const double rate = fps > 0.0 ? fps : scenario.output.fps;
+  FrameRecorder recorder(rate, scenario.model.time_step_s, std::move(callback), callback_every);
+  {
+    py::gil_scoped_release release;
+    const World world = build_world(scenario);
+    RunOptions options;
+    options.seed = seed;
+    options.threads = threads;
+    options.dynamic_potential = dynamic_potential;
+    options.trajectories = &recorder;
+    result = simulate(world, options);
+  }
+  // Trajectories: one structured array, rows in (frame, id) order as the SQLite file's index.
+  std::stable_sort(recorder.rows.begin(), recorder.rows.end(),
+                   [](const TrajectoryRow& a, const TrajectoryRow& b) { return a.frame != b.frame ? a.frame < b.frame : a.id < b.id; });
+  py::array_t<TrajectoryRow> traj(static_cast<py::ssize_t>(recorder.rows.size()));
+  if (!recorder.rows.empty()) std::memcpy(traj.mutable_data(), recorder.rows.data(), recorder.rows.size() * sizeof(TrajectoryRow));
+  py::list peds;
+  for (const PedestrianRecord& p : result.pedestrians) {
+    py::dict d;
+    d["id"] = p.id, d["group"] = p.group, d["type"] = p.type, d["route"] = p.route, d["v0"] = p.v0;
+    d["radius"] = p.radius, d["created_s"] = p.created_s, d["premovement_s"] = p.premovement_s;
+    d["measurement_entry_s"] = p.measurement_entry_s, d["arrival_s"] = p.arrival_s;
+    peds.append(d);
+  }
+  py::dict summary;
+  summary["seed"] = seed;
+  summary["created"] = result.pedestrians.size();
+  summary["present_at_end"] = result.present_at_end;
+  summary["timed_out"] = result.timed_out;
+  summary["end_time_s"] = result.end_time_s;
+  summary["mean_travel_time_s"] = result.mean_travel_time_s();
+  summary["last_arrival_s"] = result.last_arrival_s();
+  py::dict lines;
+  for (const LineCounts& l : result.lines) lines[py::str(l.name)] = py::make_tuple(l.forward, l.backward);
+  summary["lines"] = lines;
+  py::dict out;
+  out["summary"] = summary;
+  out["trajectories"] = traj;
+  out["fps"] = 1.0 / (std::max(1L, std::lround(1.0 / (rate * scenario.model.time_step_s))) * scenario.model.time_step_s);
+  out["pedestrians"] = peds;
+  return out;
+}
+
+// `pedroute assign` for one demand group: iterations as arrays (one row per iteration).
+py::dict assign_py(const Scenario& input, const std::string& method, const std::string& init, int replications,
+                   int max_iterations, std::uint64_t seed, int threads, const std::string& group_name) {
+  Scenario scenario = input;
+  AssignmentResult res;
+  std::vector<std::string> names;
+  {
+    py::gil_scoped_release release;
+    if (std::none_of(scenario.demand.begin(), scenario.demand.end(), [](const DemandGroup& d) { return !d.routes.empty(); }))
+      scenario = with_routes_py_nogil(scenario);
+    int group = -1;
+    for (int g = 0; g < static_cast<int>(scenario.demand.size()); ++g)
+      if (group_name.empty() ? !scenario.demand[g].routes.empty() : scenario.demand[g].name == group_name) {
+        group = g;
+        break;
+      }
+    if (group < 0) throw ScenarioError("<scenario>", "/demand", group_name.empty() ? "no demand group lists routes" : "no demand group named '" + group_name + "'");
+    const DemandGroup& d = scenario.demand[group];
+    const std::string pointer = "/demand/" + std::to_string(group);
+    if (d.routes.size() < 2) throw ScenarioError("<scenario>", pointer + "/routes", "need at least two routes");
+    if (d.count <= 0) throw ScenarioError("<scenario>", pointer + "/count", "assignment needs a count > 0");
+    AssignmentSettings settings = scenario.assignment;
+    if (!method.empty()) {
+      bool known = false;
+      for (AssignmentMethod m : {AssignmentMethod::Seed, AssignmentMethod::Gawron, AssignmentMethod::Msa, AssignmentMethod::Vissim})
+        if (method_name(m) == method) settings.method = m, known = true;
+      if (!known) throw std::invalid_argument("assign: unknown method '" + method + "' (seed, gawron, msa, vissim)");
+    }
+    if (init != "equal" && init != "shortest-97") throw std::invalid_argument("assign: init must be 'equal' or 'shortest-97'");
+    settings.init = init;
+    if (replications > 0) settings.replications = replications;
+    if (max_iterations > 0) settings.max_iterations = max_iterations;
+    for (std::size_t r = 0; r < d.routes.size(); ++r) names.push_back(d.routes[r].name.empty() ? "route " + std::to_string(r + 1) : d.routes[r].name);
+    const int n_routes = static_cast<int>(names.size());
+    const int total = d.count;
+    const World world = build_world(scenario);
+    res = assign(settings, total, n_routes, initial_shares(init, n_routes), simulation_run_function(world, group, RunOptions{}),
+                 seed, threads);
+  }
+  const auto n = static_cast<py::ssize_t>(res.iterations.size());
+  const auto r = static_cast<py::ssize_t>(names.size());
+  py::array_t<double> shares({n, r}), times({n, r}), gap(n), spread(n), overall(n);
+  py::array_t<std::int64_t> counts({n, r});
+  for (py::ssize_t k = 0; k < n; ++k) {
+    const IterationRecord& it = res.iterations[static_cast<std::size_t>(k)];
+    for (py::ssize_t j = 0; j < r; ++j) {
+      shares.mutable_at(k, j) = it.shares[static_cast<std::size_t>(j)];
+      counts.mutable_at(k, j) = it.counts[static_cast<std::size_t>(j)];
+      times.mutable_at(k, j) = it.mean_travel_time_s[static_cast<std::size_t>(j)];
+    }
+    gap.mutable_at(k) = it.relative_gap, spread.mutable_at(k) = it.spread_s, overall.mutable_at(k) = it.overall_mean_s;
+  }
+  py::dict out;
+  out["routes"] = names, out["method"] = method_name(res.method), out["init"] = init;
+  out["converged"] = res.converged, out["stop_reason"] = res.stop_reason;
+  out["shares"] = shares, out["counts"] = counts, out["mean_travel_time_s"] = times;
+  out["relative_gap"] = gap, out["spread_s"] = spread, out["overall_mean_s"] = overall;
+  out["final_shares"] = res.final_shares;
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(pedroute, m) {
+  PYBIND11_NUMPY_DTYPE(TrajectoryRow, frame, time, id, x, y, vx, vy);
+  m.doc() = "pedroute: pedestrian microsimulation with travel-time route assignment (docs/python.md)";
+
+  static py::exception<ScenarioError> scenario_error(m, "ScenarioError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ScenarioError& e) {
+      py::object err = py::reinterpret_borrow<py::object>(scenario_error.ptr())(e.what());
+      err.attr("file") = e.file(), err.attr("pointer") = e.pointer(), err.attr("reason") = e.reason();
+      PyErr_SetObject(scenario_error.ptr(), err.ptr());
+    }
+  });
+
+  py::class_<Scenario>(m, "Scenario", "A validated scenario (docs/scenario-format.md).")
+      .def_static("load", [](const std::string& path) { return load_scenario(path); }, py::arg("path"),
+                  "Reads, parses and validates a scenario file. Raises ScenarioError (file, pointer, reason).")
+      .def_static("from_dict", [](const py::object& d) { return parse_scenario(json_dumps(d), "<dict>"); }, py::arg("d"),
+                  "Parses and validates a scenario given as the JSON file's dict.")
+      .def("to_dict", [](const Scenario& s) { return json_loads(scenario_to_json(s)); },
+           "The scenario as the JSON file's dict (every default written out).")
+      .def("validate", [](const Scenario& s) { (void)parse_scenario(scenario_to_json(s), "<scenario>"); },
+           "Checks the scenario again (as a file would be checked); raises ScenarioError.")
+      .def_property_readonly("name", [](const Scenario& s) { return s.name; })
+      .def_property_readonly("areas", [](const Scenario& s) {
+        std::vector<std::string> names;
+        for (const Area& a : s.geometry.areas) names.push_back(a.name);
+        return names;
+      }, "Names of the scenario's areas.")
+      .def("walkable_wkt", [](const Scenario& s) { return walkable_wkt(s.geometry); }, "The walkable area as WKT.");
+
+  m.def("distance_field", &distance_field_py, py::arg("scenario"), py::arg("target"), py::arg("wall_penalty") = true,
+        py::arg("order") = 2,
+        "Distance map (Fast Marching) to an area: {'values': (ny, nx) array, 'walkable': mask, 'grid': spec, 'target'}.");
+  m.def("routes", &routes_py, py::arg("scenario"),
+        "Route alternatives (as `pedroute routes`): a list of dicts with name, areas, length_m and the intermediate "
+        "areas' outlines (WKT and (n, 2) arrays).");
+  m.def("with_routes", &with_routes_py, py::arg("scenario"),
+        "The scenario with the generated routes listed on its demand groups (as scenario-with-routes.json).");
+  m.def("assign", &assign_py, py::arg("scenario"), py::arg("method") = "", py::arg("init") = "equal",
+        py::arg("replications") = 0, py::arg("max_iterations") = 0, py::arg("seed") = 1, py::arg("threads") = 0,
+        py::arg("group") = "",
+        "Travel-time user equilibrium for one demand group (as `pedroute assign`; routes generated if none are "
+        "listed). Returns iterations as arrays: shares, counts, mean_travel_time_s (iterations × routes), "
+        "relative_gap, spread_s, overall_mean_s, plus routes, method, converged, stop_reason, final_shares.");
+  m.def("simulate", &simulate_py, py::arg("scenario"), py::arg("seed") = 1, py::arg("dynamic_potential") = false,
+        py::arg("threads") = 1, py::arg("fps") = 0.0, py::arg("callback") = py::none(), py::arg("callback_every") = 0,
+        "One run. Returns {'summary': dict, 'trajectories': structured array (frame, time, id, x, y, vx, vy) at "
+        "the scenario's output fps (or `fps`), 'fps', 'pedestrians': list of dicts}. callback(frame, time_s, present) "
+        "is called every `callback_every` output frames; Ctrl-C interrupts the run.");
+}

@@ -1,0 +1,158 @@
+"""The Python API (python/module.cpp) against independent references: the CLI's own files, analytic
+distances, invariants. Run by ctest (`python_api`) with PYTHONPATH at the built module and
+PEDROUTE_BIN / PEDROUTE_SOURCE_DIR set."""
+import copy
+import json
+import os
+import pathlib
+import resource
+import signal
+import sqlite3
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import pedroute
+
+SRC = pathlib.Path(os.environ["PEDROUTE_SOURCE_DIR"])
+BIN = os.environ["PEDROUTE_BIN"]
+CORRIDOR = SRC / "scenarios" / "corridor.json"
+BOTTLENECK = SRC / "scenarios" / "bottleneck.json"
+
+
+def test_round_trip_dict_equals_file_defaults():
+    s = pedroute.Scenario.load(str(BOTTLENECK))
+    d = s.to_dict()
+    again = pedroute.Scenario.from_dict(d)
+    assert again.to_dict() == d
+    assert again.name == s.name
+    # The dict is what the CLI writes for the same scenario (scenario_to_json in both).
+    assert d == json.loads(json.dumps(d))
+    again.validate()
+
+
+def test_errors_carry_file_pointer_and_reason(tmp_path):
+    d = json.loads(CORRIDOR.read_text())
+    d["demand"][0]["count"] = -3
+    with pytest.raises(pedroute.ScenarioError) as e:
+        pedroute.Scenario.from_dict(d)
+    assert e.value.file == "<dict>"
+    assert e.value.pointer == "/demand/0/count"
+    assert e.value.reason
+    assert isinstance(e.value, ValueError)
+    with pytest.raises(pedroute.ScenarioError) as e:
+        pedroute.Scenario.load(str(tmp_path / "missing.json"))
+    assert e.value.file.endswith("missing.json")
+    with pytest.raises(pedroute.ScenarioError) as e:
+        pedroute.distance_field(pedroute.Scenario.load(str(CORRIDOR)), "nowhere")
+    assert e.value.pointer == "/geometry/areas"
+
+
+def test_distance_field_is_the_straight_line_distance_in_a_corridor():
+    s = pedroute.Scenario.load(str(CORRIDOR))
+    f = pedroute.distance_field(s, "end", wall_penalty=False)
+    g = f["grid"]
+    values, walkable = f["values"], f["walkable"]
+    assert values.shape == (g["ny"], g["nx"]) and walkable.shape == values.shape
+    x = g["x0"] + (np.arange(g["nx"]) + 0.5) * g["cell_size"]
+    # The target is the strip 39 <= x <= 40: distance to it is 39 - x for cells left of it.
+    left = x < 38.5
+    for j in range(g["ny"]):
+        if walkable[j].any():
+            err = np.abs(values[j, left] - (39.0 - x[left]))
+            assert err.max() < 0.02, err.max()
+    assert np.all(np.isfinite(values[walkable]))
+
+
+def test_routes_have_areas_as_wkt_and_arrays():
+    s = pedroute.Scenario.load(str(SRC / "scenarios" / "figure1-obstacle.json"))
+    routes = pedroute.routes(s)
+    assert len(routes) >= 2
+    lengths = [r["length_m"] for r in routes]
+    assert lengths == sorted(lengths)  # route 1 is the shortest
+    for r in routes:
+        for a in r["intermediate_areas"]:
+            assert a["wkt"].startswith("POLYGON")
+            assert a["outline"].ndim == 2 and a["outline"].shape[1] == 2
+    with_routes = pedroute.with_routes(s)
+    assert len(with_routes.to_dict()["demand"][0]["routes"]) == len(routes)
+
+
+def test_simulate_trajectories_equal_the_cli_sqlite_bit_for_bit(tmp_path):
+    out = tmp_path / "cli"
+    subprocess.run([BIN, "simulate", str(BOTTLENECK), "--seed", "3", "--out", str(out)], check=True,
+                   stdout=subprocess.DEVNULL)
+    con = sqlite3.connect(out / "trajectories.sqlite")
+    rows = np.array(con.execute("SELECT frame, id, pos_x, pos_y FROM trajectory_data ORDER BY frame, id").fetchall())
+    r = pedroute.simulate(pedroute.Scenario.load(str(BOTTLENECK)), seed=3)
+    t = r["trajectories"]
+    assert len(t) == len(rows)
+    assert np.array_equal(t["frame"], rows[:, 0].astype(np.int64))
+    assert np.array_equal(t["id"], rows[:, 1].astype(np.int64))
+    assert np.array_equal(t["x"], rows[:, 2]) and np.array_equal(t["y"], rows[:, 3])  # exact, not close
+    fps = float(dict(con.execute("SELECT key, value FROM metadata").fetchall())["fps"])
+    assert r["fps"] == pytest.approx(fps)
+    summary = json.loads((out / "summary.json").read_text())
+    assert r["summary"]["last_arrival_s"] == summary["last_arrival_s"]
+    assert r["summary"]["created"] == len(r["pedestrians"])
+
+
+def test_the_gil_is_released_while_cpp_runs():
+    s = pedroute.Scenario.load(str(BOTTLENECK))
+    sequential = [pedroute.simulate(s, seed=k)["summary"] for k in (1, 2)]
+    results = {}
+
+    def run(k):
+        results[k] = pedroute.simulate(s, seed=k)["summary"]
+
+    threads = [threading.Thread(target=run, args=(k,)) for k in (1, 2)]
+    for th in threads:
+        th.start()
+    spins = 0
+    while any(th.is_alive() for th in threads):  # Python keeps running while both simulate
+        spins += 1
+    for th in threads:
+        th.join()
+    assert [results[1], results[2]] == sequential  # concurrent runs are the same pure functions
+    assert spins > 1000, spins
+
+
+def test_callback_and_ctrl_c():
+    s = pedroute.Scenario.load(str(BOTTLENECK))
+    frames = []
+    pedroute.simulate(s, seed=1, callback=lambda f, t, n: frames.append((f, t, n)), callback_every=10)
+    assert frames and all(f % 10 == 0 for f, _, _ in frames)
+    assert [f for f, _, _ in frames] == sorted(f for f, _, _ in frames)
+
+    def interrupt(frame, t, n):
+        if frame == 20:
+            signal.raise_signal(signal.SIGINT)
+
+    with pytest.raises(KeyboardInterrupt):
+        pedroute.simulate(s, seed=1, callback=interrupt, callback_every=1)
+
+
+def test_memory_does_not_grow_over_100_runs():
+    d = json.loads(CORRIDOR.read_text())
+    s = pedroute.Scenario.from_dict(d)
+    for k in range(20):
+        pedroute.simulate(s, seed=k)
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss  # KiB
+    for k in range(100):
+        r = pedroute.simulate(s, seed=k)
+        del r
+    after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    assert after - before < 4096, (before, after)
+
+
+def test_docs_python_md_example_runs(tmp_path):
+    """docs/python.md's worked example, executed as written (with matplotlib's Agg backend)."""
+    text = (SRC / "docs" / "python.md").read_text()
+    blocks = text.split("```python\n")[1:]
+    code = "\n".join(b.split("```")[0] for b in blocks)
+    assert "pedroute.simulate" in code
+    env = dict(os.environ, MPLBACKEND="Agg")
+    subprocess.run(["/usr/bin/python3", "-c", code], check=True, cwd=tmp_path, env=env)
+    assert (tmp_path / "trajectories.png").stat().st_size > 10000
