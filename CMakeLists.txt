@@ -43,6 +43,7 @@ target_compile_options(pedroute_lib PRIVATE -fno-math-errno)
 target_link_libraries(pedroute_lib
   PUBLIC fmt::fmt TBB::tbb Threads::Threads pedroute_distributed
   PRIVATE Boost::headers nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::CAIRO)
+include(cmake/viewer_assets.cmake)  # the viewer page (src/view/web) as a generated header
 
 file(GLOB PEDROUTE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/pedroute/*.cpp)
 add_executable(pedroute ${PEDROUTE_APP_SOURCES})

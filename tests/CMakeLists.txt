@@ -27,3 +27,10 @@ endif()
 add_test(NAME mpi_replications_identical
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_identical.sh $<TARGET_FILE:pedroute> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
 set_tests_properties(mpi_replications_identical PROPERTIES LABELS "validation;mpi" TIMEOUT 600)
+
+# The trajectory viewer in headless Chromium (tests/browser/viewer_test.py, label "browser"): it
+# fails, never skips, when chromium, chromedriver or python3-selenium is missing (scripts/setup).
+add_test(NAME viewer_in_browser
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_test.py $<TARGET_FILE:pedroute>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer_test)
+set_tests_properties(viewer_in_browser PROPERTIES LABELS browser TIMEOUT 300)

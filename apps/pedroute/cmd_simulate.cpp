@@ -1,4 +1,4 @@
-// pedroute simulate SCENARIO [--seed N] [--out DIR] [--threads N] [--dynamic-potential] ...
+// pedroute simulate SCENARIO [--seed N] [--out DIR] [--threads N] [--dynamic-potential] [--view] ...
 // One run: trajectories (SQLite, JuPedSim v2 layout, and CSV), per-pedestrian records, summary.json,
 // counting-line series, density maps (CSV + PNG) at the scenario's or the given times.
 #include <filesystem>
@@ -20,7 +20,7 @@ void add_simulate_command(CLI::App& app) {
     std::string scenario, out = "out/simulate";
     std::uint64_t seed = 1;
     int threads = 0;
-    bool dynamic = false, no_trajectories = false;
+    bool dynamic = false, no_trajectories = false, view = false;
     std::vector<double> density_times;
   };
   auto args = std::make_shared<Args>();
@@ -31,11 +31,14 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "threads (0: all cores; the result does not depend on it)");
   cmd->add_flag("--dynamic-potential", args->dynamic, "walk by the dynamic potential (scenario settings or defaults)");
   cmd->add_flag("--no-trajectories", args->no_trajectories, "skip the trajectory files");
+  cmd->add_flag("--view", args->view, "also write view.html, a player of the run (pedroute view)");
   cmd->add_option("--density-times", args->density_times, "density maps at these times [s] (default: the scenario's)")
       ->delimiter(',');
   cmd->callback([args] {
     const World world = build_world(load_scenario(args->scenario));
     const Scenario& s = world.scenario;
+    if (args->view && (args->no_trajectories || !s.output.trajectories))
+      throw CLI::ValidationError("--view", "needs the trajectory file (no --no-trajectories, output.trajectories true)");
     const std::filesystem::path out(args->out);
     std::filesystem::create_directories(out);
     RunOptions options;
@@ -52,6 +55,7 @@ void add_simulate_command(CLI::App& app) {
     const RunResult result = simulate(world, options);
     if (writer) writer->finish();
     write_run_outputs(out, world, result, args->seed);
+    if (args->view) write_run_view({out}, out / "view.html", 5.0, &s, "");
     for (const DensityMap& m : result.density_maps) {
       std::string png = density_file_name(m.time_s);
       png.replace(png.size() - 4, 4, ".png");

@@ -2,7 +2,13 @@
 // Errors in user input are reported as "error: <file>: <json pointer>: <reason>" with exit status 2.
 #pragma once
 
+#include <filesystem>
+#include <string>
+#include <vector>
+
 #include <CLI/CLI.hpp>
+
+#include "io/scenario.hpp"
 
 namespace pedroute::cli {
 
@@ -15,5 +21,11 @@ void add_calibrate_command(CLI::App& app);
 void add_assign_command(CLI::App& app);
 void add_study_command(CLI::App& app);
 void add_verify_command(CLI::App& app);
+void add_view_command(CLI::App& app);
+
+
+// One player page of run directories, side by side (cmd_view.cpp; also `simulate --view`); prints sizes.
+void write_run_view(const std::vector<std::filesystem::path>& run_dirs, const std::filesystem::path& out, double fps,
+                    const Scenario* scenario, const std::string& title);
 
 }  // namespace pedroute::cli

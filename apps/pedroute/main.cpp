@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   pedroute::cli::add_assign_command(app);
   pedroute::cli::add_study_command(app);
   pedroute::cli::add_verify_command(app);
+  pedroute::cli::add_view_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -55,12 +55,6 @@ bool selected(const PedestrianRecord& p, int group, int route) {
   return (group == -1 || p.group == group) && (route == -2 || p.route == route);
 }
 
-std::string group_name(const Scenario& scenario, int group) {
-  if (group >= 0 && group < static_cast<int>(scenario.demand.size()) && !scenario.demand[group].name.empty())
-    return scenario.demand[group].name;
-  return fmt::format("group {}", group + 1);
-}
-
 std::string type_name(const Scenario& scenario, int type) {
   if (type >= 0 && type < static_cast<int>(scenario.model.types.size())) return scenario.model.types[type].name;
   return fmt::format("type {}", type);
@@ -98,6 +92,12 @@ Json stats_json(const RunResult& result, int group, int route) {
 }
 
 }  // namespace
+
+std::string group_name(const Scenario& scenario, int group) {
+  if (group >= 0 && group < static_cast<int>(scenario.demand.size()) && !scenario.demand[group].name.empty())
+    return scenario.demand[group].name;
+  return fmt::format("group {}", group + 1);
+}
 
 std::string route_name(const Scenario& scenario, int group, int route) {
   if (route < 0) return "direct";

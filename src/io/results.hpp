@@ -15,6 +15,8 @@ namespace pedroute {
 // Name used for a route in the outputs: the scenario's name, "route <k+1>" if it has none,
 // "direct" for route −1 (straight to the destination).
 std::string route_name(const Scenario& scenario, int group, int route);
+// Name of a demand group in the outputs: the scenario's name, "group <k+1>" if it has none.
+std::string group_name(const Scenario& scenario, int group);
 
 // Sample statistics of a set of times; NaN where undefined (mean of none, sd of fewer than two).
 struct TimeStats {

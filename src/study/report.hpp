@@ -32,6 +32,4 @@ class Report {
   std::vector<Block> blocks_;
 };
 
-std::string base64_encode(const std::string& bytes);
-
 }  // namespace pedroute

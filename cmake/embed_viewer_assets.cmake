@@ -1,0 +1,17 @@
+# cmake -DWEB_DIR=... -DOUT=... -P embed_viewer_assets.cmake: writes OUT, a header with the viewer's
+# HTML template, CSS and JavaScript as raw string literals (web_assets.hpp, included by view/page.cpp).
+set(DELIM "pedroute_web")
+set(content "// Generated from src/view/web/ by cmake/embed_viewer_assets.cmake; do not edit.\n#pragma once\n\n#include <string_view>\n\nnamespace pedroute::web {\n")
+foreach(pair "kViewerHtml;viewer.html" "kViewerCss;viewer.css" "kViewerJs;viewer.js")
+  list(GET pair 0 name)
+  list(GET pair 1 file)
+  file(READ ${WEB_DIR}/${file} text)
+  string(FIND "${text}" ")${DELIM}\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${file} contains the raw-string delimiter )${DELIM}\"")
+  endif()
+  string(APPEND content "inline constexpr std::string_view ${name} = R\"${DELIM}(${text})${DELIM}\";\n")
+endforeach()
+string(APPEND content "}  // namespace pedroute::web\n")
+file(WRITE ${OUT}.tmp "${content}")
+file(RENAME ${OUT}.tmp ${OUT})
