@@ -16,8 +16,8 @@ int present_in_frame(const Playback& playback, long frame) {
 }
 
 long decimation_step(double source_fps, double requested_fps) {
-  // Never more frames than the source has; otherwise the nearest whole divisor of the source rate.
-  return std::max(1L, std::lround(source_fps / requested_fps));
+  // Keep every n-th frame, n the smallest whole number that brings the rate down to the request.
+  return std::max(1L, static_cast<long>(std::ceil(source_fps / requested_fps - 1e-9)));
 }
 
 void label_pedestrians(Playback& playback, const std::vector<PedestrianLabel>& labels) {

@@ -40,7 +40,8 @@ struct Playback {
 // Every pedestrian present in frame k (test and page helper).
 int present_in_frame(const Playback& playback, long frame);
 
-// Frames to skip between kept frames when decimating a rate to (at most) the requested one.
+// n for keeping every n-th frame of a source_fps series so that its rate is at most requested_fps:
+// ⌈source / requested⌉ (1 if the source is already slower).
 long decimation_step(double source_fps, double requested_fps);
 
 // Group and route of one pedestrian as the run names them (pedestrians.csv, io/results.hpp).

@@ -113,6 +113,7 @@
     panel.className = 'panel';
     const h = document.createElement('h2');
     h.textContent = run.meta.title;
+    h.hidden = runs.length === 1;  // one run: the page title names it
     const c = document.createElement('canvas');
     c.id = 'view-' + run.k;
     panel.append(h, c);
@@ -121,7 +122,7 @@
     run.ctx = c.getContext('2d');
   }
   document.getElementById('info').textContent = runs.map((r) =>
-    r.n + ' pedestrians, ' + r.meta.frames + ' frames at ' + r.meta.fps + ' fps').join(' | ');
+    r.n + ' pedestrians, ' + r.meta.frames + ' frames at ' + Number(r.meta.fps.toPrecision(3)) + ' fps').join(' | ');
 
   // World (x right, y up) → canvas CSS pixels: the bounds fill the canvas less MARGIN, uniform scale, centred.
   function fitFor(run, w, h) {
@@ -147,6 +148,8 @@
       run.fit = fitFor(run, w, h);
       run.dpr = dpr;
       run.staticLayer = drawStatic(run);
+      const lw = run.staticLayer.width, lh = run.staticLayer.height;
+      run.staticPixels = new Uint32Array(run.staticLayer.getContext('2d').getImageData(0, 0, lw, lh).data.buffer);
       run.density = null;
     }
   }
@@ -276,8 +279,12 @@
 
   function drawRun(run, t) {
     const ctx = run.ctx, fit = run.fit;
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(run.staticLayer, 0, 0);
+    // Without density or trails the discs go straight onto a copy of the static layer's pixels.
+    const direct = !state.density && !state.trails;
+    if (!direct) {
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.drawImage(run.staticLayer, 0, 0);
+    }
     ctx.setTransform(run.dpr, 0, 0, run.dpr, 0, 0);
     if (state.density) {
       const d = densityFor(run, Math.floor(t + 1e-6));
@@ -323,16 +330,66 @@
       }
       ctx.globalAlpha = 1;
     }
-    for (const [colour, list] of buckets) {
-      ctx.beginPath();
-      for (const d of list) {
-        const i = run.drawnIdx[d], r = Math.max(1.5, run.radius[i] * fit.s);
-        ctx.moveTo(run.drawnX[d] + r, run.drawnY[d]);
-        ctx.arc(run.drawnX[d], run.drawnY[d], r, 0, 2 * Math.PI);
-      }
-      ctx.fillStyle = colour;
-      ctx.fill();
+    paintDiscs(run, buckets, direct);
+  }
+
+  // Discs are painted by the page into a pixel buffer (antialiased by coverage) and drawn as one
+  // image: without a GPU, Chromium rasterising 10 000 arc paths costs several times more per frame.
+  const rgbOf = new Map();
+  function channels(colour) {
+    let c = rgbOf.get(colour);
+    if (!c) {
+      const m = colour.match(/^#(..)(..)(..)$/) || colour.match(/^rgb\((\d+),(\d+),(\d+)\)$/);
+      c = colour[0] === '#' ? [1, 2, 3].map((k) => parseInt(m[k], 16)) : [1, 2, 3].map((k) => Number(m[k]));
+      rgbOf.set(colour, c);
     }
+    return c;
+  }
+  function paintDiscs(run, buckets, direct) {
+    const W = run.canvas.width, H = run.canvas.height;
+    if (!run.discLayer || run.discLayer.width !== W || run.discLayer.height !== H) {
+      run.discLayer = document.createElement('canvas');
+      run.discLayer.width = W;
+      run.discLayer.height = H;
+      run.discCtx = run.discLayer.getContext('2d');
+      run.discImage = run.discCtx.createImageData(W, H);
+      run.discPixels = new Uint32Array(run.discImage.data.buffer);  // RGBA bytes, little-endian words
+    }
+    const px = run.discPixels, dpr = run.dpr, s = run.fit.s;
+    if (direct) px.set(run.staticPixels); else px.fill(0);
+    for (const [colour, list] of buckets) {
+      const [R, G, B] = channels(colour);
+      for (const d of list) {
+        const cx = run.drawnX[d] * dpr, cy = run.drawnY[d] * dpr;
+        const r = Math.max(1.5, run.radius[run.drawnIdx[d]] * s) * dpr;
+        const x0 = Math.max(0, Math.floor(cx - r - 1)), x1 = Math.min(W - 1, Math.ceil(cx + r + 1));
+        const y0 = Math.max(0, Math.floor(cy - r - 1)), y1 = Math.min(H - 1, Math.ceil(cy + r + 1));
+        for (let y = y0; y <= y1; ++y) {
+          const dy = y + 0.5 - cy, row = y * W;
+          for (let x = x0; x <= x1; ++x) {
+            const dx = x + 0.5 - cx, cover = r + 0.5 - Math.sqrt(dx * dx + dy * dy);
+            if (cover <= 0) continue;
+            const a = cover >= 1 ? 1 : cover, old = px[row + x], oa = (old >>> 24) / 255;
+            if (a === 1 || oa === 0) {
+              px[row + x] = ((Math.round(255 * a) << 24) | (B << 16) | (G << 8) | R) >>> 0;
+              continue;
+            }
+            // An edge over another disc: "over" compositing, so overlapping discs show no seam.
+            const outA = a + oa * (1 - a), k = oa * (1 - a);
+            const r8 = (R * a + (old & 255) * k) / outA, g8 = (G * a + ((old >>> 8) & 255) * k) / outA;
+            const b8 = (B * a + ((old >>> 16) & 255) * k) / outA;
+            px[row + x] = ((Math.round(255 * outA) << 24) | (Math.round(b8) << 16) | (Math.round(g8) << 8) | Math.round(r8)) >>> 0;
+          }
+        }
+      }
+    }
+    if (direct) {
+      run.ctx.putImageData(run.discImage, 0, 0);
+      return;
+    }
+    run.discCtx.putImageData(run.discImage, 0, 0);
+    run.ctx.setTransform(1, 0, 0, 1, 0, 0);
+    run.ctx.drawImage(run.discLayer, 0, 0);
   }
 
   const slider = document.getElementById('slider'), clock = document.getElementById('clock');
