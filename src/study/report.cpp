@@ -52,6 +52,10 @@ void Report::figure(const std::string& relative_path, const std::string& caption
   blocks_.push_back({Block::Kind::Figure, 0, caption, {relative_path}, {}});
 }
 
+void Report::page(const std::string& relative_path, const std::string& caption, int height_px) {
+  blocks_.push_back({Block::Kind::Page, height_px, caption, {relative_path}, {}});
+}
+
 std::string Report::markdown() const {
   std::ostringstream out;
   out << "# " << title_ << "\n\n";
@@ -74,6 +78,7 @@ std::string Report::markdown() const {
         break;
       }
       case Block::Kind::Figure: out << "![" << b.text << "](" << b.header[0] << ")\n\n*" << b.text << "*\n\n"; break;
+      case Block::Kind::Page: out << "[" << b.text << "](" << b.header[0] << ")\n\n"; break;
     }
   }
   return out.str();
@@ -113,6 +118,11 @@ std::string Report::html(const std::filesystem::path& directory) const {
             << "</figcaption></figure>\n";
         break;
       }
+      case Block::Kind::Page:
+        out << "<figure><iframe title=\"" << escape_html(b.text) << "\" style=\"width:100%;height:" << b.level
+            << "px;border:1px solid #ccc\" srcdoc=\"" << escape_html(read_file(directory / b.header[0]))
+            << "\"></iframe><figcaption>" << inline_html(b.text) << "</figcaption></figure>\n";
+        break;
     }
   }
   out << "</body></html>\n";

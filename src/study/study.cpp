@@ -26,6 +26,8 @@
 #include "study/replications.hpp"
 #include "study/report.hpp"
 #include "study/tail_diagnostics.hpp"
+#include "view/page.hpp"
+#include "view/playback_recorder.hpp"
 
 namespace pedroute {
 namespace {
@@ -257,12 +259,16 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
   if (density_times.empty()) density_times = {50.0, 125.0};
   std::vector<std::vector<std::string>> density_files;
   std::vector<std::vector<DoorDischarge>> discharge;  // per column, from the same representative run
+  std::vector<Playback> players;                      // the same runs, played back side by side (view/)
   for (const Column& c : columns) {
     RunOptions o = c.options;
     o.seed = options.seed;
     o.threads = threads;
     o.density_times_s = density_times;
+    PlaybackRecorder recorder(5.0, c.world->scenario.model.time_step_s);
+    o.trajectories = &recorder;
     const RunResult r = simulate(*c.world, o);
+    players.push_back(recorder.playback(*c.world, r, c.title));
     std::vector<std::string> files;
     for (const DensityMap& m : r.density_maps) {
       const std::string stem = fmt::format("density_{}_{:g}s", c.key, m.time_s);
@@ -436,6 +442,10 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
   report.table({"counting line", "before", "equilibrium", "one-shot"}, discharge_rows);
   report.figure("door_discharge.png", "Cumulative forward crossings of every counting line over time (seed " +
                                           std::to_string(options.seed) + ")");
+
+  report.heading("The three columns at seed " + std::to_string(options.seed));
+  write_player_page(partial / "players.html", players, scenario.name + ": Table 1 columns, seed " + std::to_string(options.seed));
+  report.page("players.html", "The representative runs of the three columns on one clock (players.html; pedroute view)", 560);
 
   report.heading("Density (Figs. 9–11)");
   for (std::size_t k = 0; k < columns.size(); ++k)

@@ -39,5 +39,20 @@ TEST(Report, MarkdownAndSelfContainedHtml) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Report, PagesAreEmbeddedInHtmlAndLinkedFromMarkdown) {
+  const auto dir = std::filesystem::temp_directory_path() / "pedroute_report_page_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "players.html") << "<p class=\"x\">a & b</p>";
+  Report report("Title");
+  report.page("players.html", "the players", 480);
+  EXPECT_NE(report.markdown().find("[the players](players.html)"), std::string::npos);
+  const std::string html = report.html(dir);
+  // The page's own markup, escaped into srcdoc: the report stays one self-contained file.
+  EXPECT_NE(html.find("height:480px"), std::string::npos);
+  EXPECT_NE(html.find("srcdoc=\"&lt;p class=&quot;x&quot;&gt;a &amp; b&lt;/p&gt;\""), std::string::npos) << html;
+  EXPECT_EQ(html.find("src=\"players.html\""), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace pedroute

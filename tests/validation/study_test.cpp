@@ -65,6 +65,15 @@ TEST(Study, SmallScenarioEndToEnd) {
   EXPECT_GE(table["before"]["last"]["mean"].get<double>(), table["before"]["average"]["mean"].get<double>());
   const std::string html = read_file(out / "report.html");
   EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
+  // The players: the three columns' representative runs in one page, embedded in the report.
+  const std::string players = read_file(out / "players.html");
+  const std::string open = "<script id=\"pedroute-data\" type=\"application/json\">";
+  const std::size_t at = players.find(open) + open.size();
+  const auto meta = nlohmann::json::parse(players.substr(at, players.find("</script>", at) - at));
+  ASSERT_EQ(meta["runs"].size(), 3u);
+  for (const auto& run : meta["runs"]) EXPECT_EQ(run["peds"]["id"].size(), 30u) << run["title"];
+  EXPECT_NE(meta["runs"][2]["title"].get<std::string>().find("dynamic potential"), std::string::npos);
+  EXPECT_NE(html.find("<iframe title=\"The representative runs"), std::string::npos);
 
   // A rerun replaces the study whole: a stray file from before does not survive.
   std::ofstream(out / "stale.txt") << "old";
