@@ -4,23 +4,10 @@
 
 #include "io/base64.hpp"
 #include "io/files.hpp"
+#include "io/html.hpp"
 
 namespace pedroute {
 namespace {
-
-std::string escape_html(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // Minimal inline markup for HTML: `code` and **bold**, the two the report uses.
 std::string inline_html(const std::string& text) {

@@ -445,7 +445,7 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
 
   report.heading("The three columns at seed " + std::to_string(options.seed));
   write_player_page(partial / "players.html", players, scenario.name + ": Table 1 columns, seed " + std::to_string(options.seed));
-  report.page("players.html", "The representative runs of the three columns on one clock (players.html; pedroute view)", 560);
+  report.page("players.html", "The representative runs of the three columns on one clock (players.html; pedroute view)", 900);
 
   report.heading("Density (Figs. 9–11)");
   for (std::size_t k = 0; k < columns.size(); ++k)

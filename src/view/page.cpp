@@ -10,6 +10,7 @@
 
 #include "io/base64.hpp"
 #include "io/files.hpp"
+#include "io/html.hpp"
 #include "view/packed_positions.hpp"
 #include "view/web_assets.hpp"  // generated from src/view/web/ (cmake/viewer_assets.cmake)
 
@@ -55,20 +56,6 @@ json run_json(const Playback& run, const PackedPositions& packed) {
           {"routes", run.route_names}, {"groups", run.group_names}, {"peds", peds},
           {"density", {{"lattice_m", run.density.lattice_m}, {"diameter_m", run.density.diameter_m},
                        {"window_s", run.density.window_s}}}};
-}
-
-std::string escape_html(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 // The template with every @NAME@ token replaced, in one pass: inserted text is never scanned again.

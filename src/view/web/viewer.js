@@ -76,6 +76,16 @@
     };
   }
   const runs = data.runs.map(makeRun);
+  // Routes and groups are coloured by name across all runs, so one legend serves every player.
+  const legendNames = {routes: [], groups: []};
+  for (const run of runs)
+    for (const key of ['routes', 'groups']) {
+      const names = legendNames[key];
+      run[key + 'Colour'] = run.meta[key].map((name) => {
+        if (!names.includes(name)) names.push(name);
+        return names.indexOf(name);
+      });
+    }
   const duration = Math.max(0, ...runs.map((r) => r.duration));
   const minFps = Math.min(...runs.map((r) => r.meta.fps));
 
@@ -132,15 +142,19 @@
     return {s, ox, oy, w, h, x0, y0, X: (x) => ox + s * (x - x0), Y: (y) => h - oy - s * (y - y0)};
   }
 
+  // Players side by side, or one above the other when that shows the geometry larger (wide plans).
   function layout() {
-    const dpr = window.devicePixelRatio || 1;
-    const availW = Math.max(240, (document.documentElement.clientWidth - 24 - 8 * (runs.length - 1)) / runs.length);
-    const availH = Math.max(200, window.innerHeight - 170);
+    const dpr = window.devicePixelRatio || 1, n = runs.length;
+    const width = Math.max(240, document.documentElement.clientWidth - 24);
+    const height = Math.max(200, window.innerHeight - 170 - (n > 1 ? 22 * n : 0));
+    const aspect = (run) => (run.bounds[3] - run.bounds[1]) / Math.max(1e-9, run.bounds[2] - run.bounds[0]);
+    const scaleIn = (w, h) => Math.min(...runs.map((r) => Math.min(w - 2 * MARGIN, (h - 2 * MARGIN) / aspect(r))));
+    const stacked = n > 1 && scaleIn(width, height / n) > scaleIn((width - 8 * (n - 1)) / n, height);
+    panels.style.flexDirection = stacked ? 'column' : 'row';
+    const availW = stacked ? width : (width - 8 * (n - 1)) / n, availH = stacked ? height / n : height;
     for (const run of runs) {
-      const [x0, y0, x1, y1] = run.bounds;
-      const aspect = (y1 - y0) / Math.max(1e-9, x1 - x0);
-      let w = Math.floor(availW), h = Math.floor(w * aspect + 2 * MARGIN);
-      if (h > availH) { h = Math.floor(availH); w = Math.floor(Math.min(availW, (h - 2 * MARGIN) / aspect + 2 * MARGIN)); }
+      let w = Math.floor(availW), h = Math.floor((w - 2 * MARGIN) * aspect(run) + 2 * MARGIN);
+      if (h > availH) { h = Math.floor(availH); w = Math.floor(Math.min(availW, (h - 2 * MARGIN) / aspect(run) + 2 * MARGIN)); }
       run.canvas.style.width = w + 'px';
       run.canvas.style.height = h + 'px';
       run.canvas.width = Math.round(w * dpr);
@@ -271,10 +285,10 @@
   const palette = (k) => PALETTE[((k % PALETTE.length) + PALETTE.length) % PALETTE.length];
 
   function colourKey(run, i, t) {
-    if (state.colour === 'group') return palette(run.meta.peds.group[i]);
+    if (state.colour === 'group') return palette(run.groupsColour[run.meta.peds.group[i]]);
     if (state.colour === 'speed')
       return SPEED_COLOURS[Math.min(SPEED_BINS - 1, Math.floor(speedAt(run, i, t) / SPEED_MAX * SPEED_BINS))];
-    return palette(run.meta.peds.route[i]);
+    return palette(run.routesColour[run.meta.peds.route[i]]);
   }
 
   function drawRun(run, t) {
@@ -452,7 +466,7 @@
       item.append('speed 0', bar, SPEED_MAX + ' m/s');
       legend.append(item);
     } else {
-      const names = state.colour === 'group' ? runs[0].meta.groups : runs[0].meta.routes;
+      const names = state.colour === 'group' ? legendNames.groups : legendNames.routes;
       names.forEach((name, k) => add(palette(k), name));
     }
     if (state.density) {
