@@ -32,3 +32,10 @@ set_tests_properties(mpi_replications_identical PROPERTIES LABELS "validation;mp
 add_test(NAME python_api COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
 set_tests_properties(python_api PROPERTIES LABELS "python;validation" TIMEOUT 900
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PEDROUTE_BIN=$<TARGET_FILE:pedroute>;PEDROUTE_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+
+# The trajectory viewer in headless Chromium (tests/browser/viewer_test.py, label "browser"): it
+# fails, never skips, when chromium, chromedriver or python3-selenium is missing (scripts/setup).
+add_test(NAME viewer_in_browser
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_test.py $<TARGET_FILE:pedroute>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer_test)
+set_tests_properties(viewer_in_browser PROPERTIES LABELS browser TIMEOUT 300)

@@ -2,24 +2,12 @@
 
 #include <sstream>
 
+#include "io/base64.hpp"
 #include "io/files.hpp"
+#include "io/html.hpp"
 
 namespace pedroute {
 namespace {
-
-std::string escape_html(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // Minimal inline markup for HTML: `code` and **bold**, the two the report uses.
 std::string inline_html(const std::string& text) {
@@ -42,26 +30,6 @@ std::string inline_html(const std::string& text) {
 
 }  // namespace
 
-std::string base64_encode(const std::string& bytes) {
-  static constexpr char table[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  std::size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8) |
-                       static_cast<unsigned char>(bytes[i + 2]);
-    out += table[(v >> 18) & 63], out += table[(v >> 12) & 63], out += table[(v >> 6) & 63], out += table[v & 63];
-  }
-  if (i + 1 == bytes.size()) {
-    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-    out += table[(v >> 18) & 63], out += table[(v >> 12) & 63], out += "==";
-  } else if (i + 2 == bytes.size()) {
-    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8);
-    out += table[(v >> 18) & 63], out += table[(v >> 12) & 63], out += table[(v >> 6) & 63], out += '=';
-  }
-  return out;
-}
-
 void Report::heading(const std::string& text, int level) { blocks_.push_back({Block::Kind::Heading, level, text, {}, {}}); }
 void Report::paragraph(const std::string& text) { blocks_.push_back({Block::Kind::Paragraph, 0, text, {}, {}}); }
 void Report::table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
@@ -69,6 +37,10 @@ void Report::table(const std::vector<std::string>& header, const std::vector<std
 }
 void Report::figure(const std::string& relative_path, const std::string& caption) {
   blocks_.push_back({Block::Kind::Figure, 0, caption, {relative_path}, {}});
+}
+
+void Report::page(const std::string& relative_path, const std::string& caption, int height_px) {
+  blocks_.push_back({Block::Kind::Page, height_px, caption, {relative_path}, {}});
 }
 
 std::string Report::markdown() const {
@@ -93,6 +65,7 @@ std::string Report::markdown() const {
         break;
       }
       case Block::Kind::Figure: out << "![" << b.text << "](" << b.header[0] << ")\n\n*" << b.text << "*\n\n"; break;
+      case Block::Kind::Page: out << "[" << b.text << "](" << b.header[0] << ")\n\n"; break;
     }
   }
   return out.str();
@@ -132,6 +105,11 @@ std::string Report::html(const std::filesystem::path& directory) const {
             << "</figcaption></figure>\n";
         break;
       }
+      case Block::Kind::Page:
+        out << "<figure><iframe title=\"" << escape_html(b.text) << "\" style=\"width:100%;height:" << b.level
+            << "px;border:1px solid #ccc\" srcdoc=\"" << escape_html(read_file(directory / b.header[0]))
+            << "\"></iframe><figcaption>" << inline_html(b.text) << "</figcaption></figure>\n";
+        break;
     }
   }
   out << "</body></html>\n";

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "io/base64.hpp"
 #include "study/report.hpp"
 
 namespace pedroute {
@@ -35,6 +36,21 @@ TEST(Report, MarkdownAndSelfContainedHtml) {
   EXPECT_NE(html.find("data:image/png;base64,Zm9vYmFy"), std::string::npos);
   EXPECT_NE(html.find("a &lt;figure&gt;"), std::string::npos);  // escaped
   EXPECT_EQ(html.find("src=\"fig.png\""), std::string::npos);    // nothing linked externally
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Report, PagesAreEmbeddedInHtmlAndLinkedFromMarkdown) {
+  const auto dir = std::filesystem::temp_directory_path() / "pedroute_report_page_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "players.html") << "<p class=\"x\">a & b</p>";
+  Report report("Title");
+  report.page("players.html", "the players", 480);
+  EXPECT_NE(report.markdown().find("[the players](players.html)"), std::string::npos);
+  const std::string html = report.html(dir);
+  // The page's own markup, escaped into srcdoc: the report stays one self-contained file.
+  EXPECT_NE(html.find("height:480px"), std::string::npos);
+  EXPECT_NE(html.find("srcdoc=\"&lt;p class=&quot;x&quot;&gt;a &amp; b&lt;/p&gt;\""), std::string::npos) << html;
+  EXPECT_EQ(html.find("src=\"players.html\""), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
