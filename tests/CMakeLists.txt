@@ -4,12 +4,17 @@ include(GoogleTest)
 # Unit tests: fast, every file tests/unit/*.cpp. Validation tests: slow physical checks with many runs,
 # every file tests/validation/*.cpp, under the ctest label "validation" (CI runs them too).
 file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+# A full disk for the write-failure tests, preloaded into the CLI (tests/support/full_disk_preload.cpp).
+add_library(pedroute_full_disk MODULE ${CMAKE_CURRENT_SOURCE_DIR}/support/full_disk_preload.cpp)
+target_link_libraries(pedroute_full_disk PRIVATE ${CMAKE_DL_LIBS})
+
 add_executable(pedroute_unit_tests ${UNIT_SOURCES})
 target_link_libraries(pedroute_unit_tests PRIVATE pedroute_lib GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(pedroute_unit_tests PRIVATE
   PEDROUTE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  PEDROUTE_CLI="$<TARGET_FILE:pedroute>")
-add_dependencies(pedroute_unit_tests pedroute)
+  PEDROUTE_CLI="$<TARGET_FILE:pedroute>"
+  PEDROUTE_FULL_DISK_LIB="$<TARGET_FILE:pedroute_full_disk>")
+add_dependencies(pedroute_unit_tests pedroute pedroute_full_disk)
 gtest_discover_tests(pedroute_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 file(GLOB VALIDATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)

@@ -38,7 +38,7 @@ void add_routes_command(CLI::App& app) {
     const RouteSet routes = generate_scenario_routes(scenario, grid, settings, args->geodesic);
 
     const std::filesystem::path out(args->out);
-    std::filesystem::create_directories(out);
+    create_output_directory(out);
     write_file_atomically(out / "routes.json", routes_json(routes, grid.spec.h, wall_penalty));
     const std::string name = scenario.name.empty() ? args->scenario : scenario.name;
     render_routes(out / "routes.png", scenario, grid, routes,

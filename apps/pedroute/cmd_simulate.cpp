@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "io/files.hpp"
 #include "io/results.hpp"
 #include "io/scenario.hpp"
 #include "render/figures.hpp"
@@ -37,7 +38,7 @@ void add_simulate_command(CLI::App& app) {
     const World world = build_world(load_scenario(args->scenario));
     const Scenario& s = world.scenario;
     const std::filesystem::path out(args->out);
-    std::filesystem::create_directories(out);
+    create_output_directory(out);
     RunOptions options;
     options.seed = args->seed;
     options.threads = args->threads > 0 ? args->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -1,5 +1,9 @@
 // pedroute study SCENARIO --out DIR [--runs 100] [--threads N] [--seed S]
 // The seed's case study end to end: routes, assignment from two starts, Table 1, density maps, report.
+#include <atomic>
+#include <csignal>
+#include <optional>
+
 #include <fmt/format.h>
 
 #include "commands.hpp"
@@ -7,6 +11,35 @@
 #include "study/study.hpp"
 
 namespace pedroute::cli {
+namespace {
+
+// A signal handler can only reach static storage: the one flag Ctrl-C sets for run_study. A second
+// Ctrl-C ends the process at once (the stage cache stays consistent: its files are written atomically).
+std::atomic<bool> stop_requested{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void request_stop(int signal) {
+  stop_requested.store(true);
+  std::signal(signal, SIG_DFL);
+}
+
+// Ctrl-C and SIGTERM ask the study to stop while it runs; the previous handlers come back after.
+class StopOnSignals {
+ public:
+  StopOnSignals() : old_int_(std::signal(SIGINT, request_stop)), old_term_(std::signal(SIGTERM, request_stop)) {}
+  ~StopOnSignals() {
+    std::signal(SIGINT, old_int_);
+    std::signal(SIGTERM, old_term_);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+ private:
+  void (*old_int_)(int);
+  void (*old_term_)(int);
+};
+
+}  // namespace
 
 void add_study_command(CLI::App& app) {
   auto options = std::make_shared<StudyOptions>();
@@ -23,9 +56,16 @@ void add_study_command(CLI::App& app) {
   cmd->callback([=] {
     const RankOutput rank_out(*out);  // rank 0 writes; other MPI ranks write to scratch
     options->out = rank_out.path();
-    // Under mpirun every rank must take the same path through the stages, so nothing is resumed.
-    options->resume = world_ranks().size == 1;
-    run_study(load_scenario(*scenario), *options);
+    // Under mpirun every rank must take the same path through the stages, so nothing is resumed,
+    // and Ctrl-C (which mpirun forwards to every rank) keeps its default: ranks stopping at different
+    // runs would wait for each other forever.
+    const bool single = world_ranks().size == 1;
+    options->resume = single;
+    options->stop = single ? &stop_requested : nullptr;
+    const Scenario loaded = load_scenario(*scenario);
+    std::optional<StopOnSignals> stop_on_signals;
+    if (single) stop_on_signals.emplace();
+    run_study(loaded, *options);
     fmt::print("study written to {}/ (report.html, report.md, table1.json, ...)\n", *out);
   });
 }

@@ -1,11 +1,14 @@
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include <fmt/format.h>
 
 #include "commands.hpp"
 #include "distributed/ranks.hpp"
+#include "io/files.hpp"
 #include "io/scenario.hpp"
+#include "study/study.hpp"
 
 int main(int argc, char** argv) {
   // Under mpirun: every rank runs the command, replications are split between them, and only rank 0
@@ -33,6 +36,15 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   } catch (const pedroute::ScenarioError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
+    return 2;
+  } catch (const pedroute::FileError& e) {  // a path the user gave: missing, a directory, unwritable, full
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 2;
+  } catch (const pedroute::StudyInterrupted& e) {  // Ctrl-C: the conventional status of SIGINT
+    fmt::print(stderr, "interrupted: {}\n", e.what());
+    return 130;
+  } catch (const std::filesystem::filesystem_error& e) {  // the same, from a file operation not wrapped above
+    fmt::print(stderr, "error: {}: {}\n", e.path1().string(), e.code().message());
     return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());

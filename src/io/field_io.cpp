@@ -62,7 +62,7 @@ void write_field(const std::filesystem::path& dir, const DistanceField& field, c
   header["inf_encoding"] = "IEEE 754 +infinity (non-walkable or unreachable)";
   header["units"] = "metres of effective walking distance (travel time at 1 m/s free speed)";
 
-  std::filesystem::create_directories(dir);
+  create_output_directory(dir);
   write_file_atomically(dir / "field.bin", bin);
   if (csv) {
     std::string out = "x,y,value\n";

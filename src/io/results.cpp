@@ -228,7 +228,7 @@ void write_density_csv(const std::filesystem::path& file, const DensityMap& map)
 
 void write_run_outputs(const std::filesystem::path& dir, const World& world, const RunResult& result,
                        std::uint64_t seed) {
-  std::filesystem::create_directories(dir);
+  create_output_directory(dir);
   write_pedestrians_csv(dir / "pedestrians.csv", world, result);
   write_lines_csv(dir / "lines.csv", result);
   for (const DensityMap& map : result.density_maps) write_density_csv(dir / density_file_name(map.time_s), map);

@@ -816,8 +816,8 @@ Scenario load_scenario(const std::filesystem::path& path) {
   std::string text;
   try {
     text = read_file(path);
-  } catch (const std::exception& e) {
-    throw ScenarioError(path.string(), "/", fmt::format("cannot read the file: {}", e.what()));
+  } catch (const FileError& e) {
+    throw ScenarioError(path.string(), "/", fmt::format("cannot read the file: {}", e.reason()));
   }
   Scenario s = parse_scenario(text, path.string());
   s.source = path;

@@ -29,7 +29,7 @@ namespace {
 
 void check(cairo_status_t status, const std::filesystem::path& path) {
   if (status != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(path.string() + ": cannot draw picture: " + cairo_status_to_string(status));
+    throw FileError(path, std::string("cannot draw the picture: ") + cairo_status_to_string(status));
 }
 
 }  // namespace

@@ -118,8 +118,7 @@ struct TrajectoryWriter::Impl {
   }
 
   [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error(fmt::format("{}: {}: {}", db_file.temp_path().string(), what,
-                                         db != nullptr ? sqlite3_errmsg(db) : "cannot open"));
+    throw FileError(db_file.target(), fmt::format("{}: {}", what, db != nullptr ? sqlite3_errmsg(db) : "cannot open"));
   }
 
   void exec(const char* sql) {
@@ -180,7 +179,7 @@ struct TrajectoryWriter::Impl {
   void flush_csv() {
     csv.write(csv_buffer.data(), static_cast<std::streamsize>(csv_buffer.size()));
     csv_buffer.clear();
-    if (!csv) throw std::runtime_error("write failed for " + csv_file->temp_path().string());
+    if (!csv) throw FileError(csv_file->target(), "cannot write the file");
   }
 };
 
@@ -222,7 +221,7 @@ TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& sqlite_path, con
   if (!csv_path.empty()) {
     impl->csv_file.emplace(csv_path);
     impl->csv.open(impl->csv_file->temp_path(), std::ios::binary | std::ios::trunc);
-    if (!impl->csv) throw std::runtime_error("cannot write " + impl->csv_file->temp_path().string());
+    if (!impl->csv) throw FileError(impl->csv_file->target(), "cannot create the file");
     impl->csv_buffer = "frame,time_s,id,x,y,vx,vy\n";
   }
   impl_ = std::move(impl);
@@ -289,7 +288,7 @@ void TrajectoryWriter::finish() {
   if (s.csv_file) {
     s.flush_csv();
     s.csv.close();
-    if (!s.csv) throw std::runtime_error("write failed for " + s.csv_file->temp_path().string());
+    if (!s.csv) throw FileError(s.csv_file->target(), "cannot write the file");
     s.csv_file->commit();
   }
   s.db_file.commit();

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <exception>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 #include <fmt/format.h>
@@ -43,7 +45,7 @@ std::uint64_t fnv1a(const std::string& text) {
 class StageCache {
  public:
   StageCache(fs::path dir, std::string key, bool reuse) : dir_(std::move(dir)), key_(std::move(key)), reuse_(reuse) {
-    fs::create_directories(dir_);
+    create_output_directory(dir_);
     const fs::path key_file = dir_ / "key";
     std::string old;
     if (fs::exists(key_file)) old = read_file(key_file);
@@ -144,6 +146,32 @@ std::vector<RunSummary> runs_from_json(const json& j) {
   return out;
 }
 
+// Throws StudyInterrupted once options.stop is set; called between runs and stages.
+void stop_if_asked(const StudyOptions& options) {
+  if (options.stop != nullptr && options.stop->load())
+    throw StudyInterrupted("the study was interrupted; its finished stages are cached in " + options.out.string() +
+                           ".partial/cache: run the same command again to resume");
+}
+
+// While a study is unfinished, its partial directory may hold outputs of some stages; if run_study
+// leaves by an exception, only the cache of finished stages stays (for the resume).
+class KeepOnlyCacheOnFailure {
+ public:
+  explicit KeepOnlyCacheOnFailure(fs::path partial) : partial_(std::move(partial)) {}
+  ~KeepOnlyCacheOnFailure() {
+    if (std::uncaught_exceptions() <= exceptions_) return;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(partial_, ec))
+      if (entry.path().filename() != "cache") fs::remove_all(entry.path(), ec);
+  }
+  KeepOnlyCacheOnFailure(const KeepOnlyCacheOnFailure&) = delete;
+  KeepOnlyCacheOnFailure& operator=(const KeepOnlyCacheOnFailure&) = delete;
+
+ private:
+  fs::path partial_;
+  int exceptions_ = std::uncaught_exceptions();
+};
+
 struct Column {
   std::string key;    // "before" | "equilibrium" | "one_shot"
   std::string title;  // for people
@@ -164,7 +192,8 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
   const fs::path out = options.out;
   fs::path partial = out;
   partial += ".partial";
-  fs::create_directories(partial);
+  create_output_directory(partial);
+  const KeepOnlyCacheOnFailure keep_only_cache(partial);
   const std::string key = fmt::format("{:016x} runs={} seed={} replications={} v2", fnv1a(scenario_to_json(scenario)),
                                       options.runs, options.seed, options.assignment_replications);
   const StageCache cache(partial / "cache", key, options.resume);
@@ -202,6 +231,7 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
     const AssignmentResult result =
         assign(settings, total, n_routes, initial_shares(init, n_routes), run, options.seed, 1,
                [&](const IterationRecord& it) {
+                 stop_if_asked(options);
                  const long k = ++iterations_done;
                  std::lock_guard lock(progress_mutex);
                  assignment_progress.update(k, fmt::format("{} it {}: spread {:.2f} s", init, it.iteration, it.spread_s));
@@ -245,6 +275,7 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
     Progress progress(fmt::format("runs: {}", c.key), options.runs);
     std::atomic<int> done{0};
     c.result = run_replications(*c.world, c.options, options.runs, options.seed, threads, [&] {
+      stop_if_asked(options);
       const int k = ++done;
       std::lock_guard lock(progress_mutex);
       progress.update(k);
@@ -252,6 +283,7 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
     cache.put("runs_" + c.key, to_json(c.result.runs));
   }
 
+  stop_if_asked(options);
   // 4. Density maps (Figs. 9–11) from one representative seed per configuration.
   std::vector<double> density_times = scenario.output.density_times_s;
   if (density_times.empty()) density_times = {50.0, 125.0};

@@ -4,8 +4,10 @@
 // door usage, and a report (HTML with embedded figures, Markdown, CSV, JSON).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <stdexcept>
 
 #include "io/scenario.hpp"
 
@@ -18,6 +20,15 @@ struct StudyOptions {
   std::uint64_t seed = 1;   // first seed; runs use seed, seed + 1, ...
   int assignment_replications = 0;  // 0: the scenario's assignment.replications
   bool resume = true;       // reuse finished stages of an interrupted study (off under mpirun)
+  // When set (e.g. by Ctrl-C), the study stops after the runs in flight with StudyInterrupted.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+// Thrown by run_study when options.stop is set: the finished stages stay cached in
+// "<out>.partial/cache" and a rerun of the same command resumes from them.
+class StudyInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // The seed's Table 1 as published (mean ± sd over 100 runs, seconds).
@@ -30,7 +41,8 @@ struct PublishedTable1 {
 // Runs everything and writes the study into options.out. Output is assembled in "<out>.partial" and
 // swapped into place only when complete, so an interrupted study never leaves a mix of old and new
 // files; a rerun after an interruption reuses the finished stages of the partial directory when the
-// scenario and options are unchanged (a key file records them).
+// scenario and options are unchanged (a key file records them). If the study fails or is stopped,
+// "<out>.partial" keeps only that cache: no output file of an unfinished study is left behind.
 void run_study(const Scenario& scenario, const StudyOptions& options);
 
 }  // namespace pedroute

@@ -5,8 +5,8 @@
 namespace pedroute::verify {
 
 TestContext::TestContext(VerifyOptions options) : options_(std::move(options)) {
-  std::filesystem::create_directories(options_.out / "scenarios");
-  std::filesystem::create_directories(options_.out / "figures");
+  create_output_directory(options_.out / "scenarios");
+  create_output_directory(options_.out / "figures");
 }
 
 World TestContext::scenario(const std::string& name, const Scenario& scenario, std::vector<std::string>& scenarios) const {

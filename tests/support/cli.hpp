@@ -1,17 +1,41 @@
-// Test support: run the pedroute CLI (PEDROUTE_CLI, defined by tests/CMakeLists.txt) with arguments,
-// output discarded, and return its exit status (−1 if it did not exit normally).
+// Test support: run the pedroute CLI (PEDROUTE_CLI, defined by tests/CMakeLists.txt) with arguments
+// and return its exit status (−1 if it did not exit normally); run_cli_output also keeps stderr.
 #pragma once
 
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace pedroute::test_support {
 
 inline int run_cli(const std::string& args) {
   const int status = std::system((std::string(PEDROUTE_CLI) + " " + args + " >/dev/null 2>&1").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+struct CliOutput {
+  int status = -1;
+  std::string err;
+};
+
+// `env` is prepended to the command line ("NAME=value ..."); stdout is discarded.
+inline CliOutput run_cli_output(const std::string& args, const std::string& env = "") {
+  const std::filesystem::path err_file =
+      std::filesystem::temp_directory_path() / ("pedroute-cli-" + std::to_string(::getpid()) + ".err");
+  const int status = std::system(
+      (env + " " + std::string(PEDROUTE_CLI) + " " + args + " >/dev/null 2>'" + err_file.string() + "'").c_str());
+  CliOutput out;
+  out.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ostringstream text;
+  text << std::ifstream(err_file).rdbuf();
+  out.err = text.str();
+  std::filesystem::remove(err_file);
+  return out;
 }
 
 }  // namespace pedroute::test_support
