@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "field/grid_size.hpp"
 
 namespace pedroute {
 namespace {
@@ -43,8 +47,13 @@ Grid rasterise(const Geometry& geometry, double h) {
   grid.spec.h = h;
   grid.spec.x0 = box.min.x;
   grid.spec.y0 = box.min.y;
-  grid.spec.nx = std::max(1, static_cast<int>(std::ceil((box.max.x - box.min.x) / h - 1e-9)));
-  grid.spec.ny = std::max(1, static_cast<int>(std::ceil((box.max.y - box.min.y) / h - 1e-9)));
+  // Scenario validation refuses such grids with a proper message; this guards code-built geometry.
+  const GridSize size = grid_size(box, h);
+  if (!grid_is_addressable(size))
+    throw std::length_error("rasterise: a grid of " + std::to_string(size.nx) + " x " + std::to_string(size.ny) +
+                            " cells cannot be indexed with 32-bit cell numbers");
+  grid.spec.nx = static_cast<int>(size.nx);
+  grid.spec.ny = static_cast<int>(size.ny);
   grid.walkable.assign(grid.spec.size(), 0);
   for (const Polygon& w : geometry.walkable)
     for_cells_in_polygon(grid.spec, w, [&](int idx) { grid.walkable[idx] = 1; });

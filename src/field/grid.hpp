@@ -52,6 +52,7 @@ struct GridSettings {
   bool wall_penalty = true;            // slower speed near walls (spec §2)
   double wall_penalty_range = 0.5;     // [m]
   double wall_penalty_min_speed = 0.5; // F at the wall
+  double memory_limit_mb = 4096.0;     // validation refuses grids whose fields would need more (grid_size.hpp)
 };
 
 // The speed F every static field uses: the wall penalty if `settings` ask for it, else empty (F = 1).

@@ -11,6 +11,8 @@
 #include <boost/geometry/geometries/polygon.hpp>
 #include <boost/geometry/geometries/multi_polygon.hpp>
 
+#include "geometry/cleanup.hpp"
+
 namespace pedroute {
 namespace bg = boost::geometry;
 namespace {
@@ -44,19 +46,35 @@ Polygon from_boost(const BPolygon& polygon) {
   return out;
 }
 
+// Walkable polygons minus obstacles, exact up to kGeometryTolerance_m: vertices that meet another
+// polygon up to rounding are snapped onto it first (edges shared in a CAD drawing stay shared), and
+// what the algebra leaves thinner than the tolerance — slivers along edges that almost coincide,
+// vertices a rounding apart — is dropped from the result.
 BMulti walkable_region(const Geometry& geometry) {
+  std::vector<Polygon> all = geometry.walkable;
+  all.insert(all.end(), geometry.obstacles.begin(), geometry.obstacles.end());
+  all = snapped(std::move(all));
   BMulti region;
-  for (const Polygon& p : geometry.walkable) {
+  for (std::size_t k = 0; k < all.size(); ++k) {
     BMulti next;
-    bg::union_(region, to_boost(p), next);
+    if (k < geometry.walkable.size()) bg::union_(region, to_boost(all[k]), next);
+    else bg::difference(region, to_boost(all[k]), next);
     region = std::move(next);
   }
-  for (const Polygon& o : geometry.obstacles) {
-    BMulti next;
-    bg::difference(region, to_boost(o), next);
-    region = std::move(next);
+  BMulti clean;
+  for (const BPolygon& piece : region) {
+    Polygon p = from_boost(piece);
+    p.outer = without_redundant_points(p.outer);
+    if (p.outer.size() < 3 || mean_width(p.outer) < kGeometryTolerance_m) continue;
+    std::vector<Ring> holes;
+    for (const Ring& h : p.holes) {
+      Ring c = without_redundant_points(h);
+      if (c.size() >= 3 && mean_width(c) >= kGeometryTolerance_m) holes.push_back(std::move(c));
+    }
+    p.holes = std::move(holes);
+    clean.push_back(to_boost(p));
   }
-  return region;
+  return clean;
 }
 
 bool ring_contains(const Ring& ring, Vec2 p) {
@@ -199,7 +217,11 @@ std::string polygon_problem(const Polygon& polygon) {
     if (h.size() < 3) return "a hole needs at least 3 points";
   const BPolygon b = to_boost(polygon);
   std::string message;
-  if (!bg::is_valid(b, message)) return message;
+  try {
+    if (!bg::is_valid(b, message)) return message;
+  } catch (const std::exception& e) {  // Boost's robustness rescaling can overflow on extreme input
+    return std::string("cannot be checked: ") + e.what();
+  }
   if (bg::area(b) <= 1e-12) return "polygon has zero area";
   return {};
 }
@@ -232,10 +254,12 @@ std::string walkable_wkt(const Geometry& geometry) {
 bool polygon_within_walkable(const Geometry& geometry, const Polygon& inner) {
   const BMulti region = walkable_region(geometry);
   const BPolygon p = to_boost(inner);
-  // Allow tiny numerical slack: the part of `inner` outside the region must have ~zero area.
+  // Whatever of `inner` lies outside the region must be a sliver: thinner than the tolerance.
   BMulti outside;
   bg::difference(p, region, outside);
-  return bg::area(outside) <= 1e-9 * std::max(1.0, bg::area(p));
+  for (const BPolygon& piece : outside)
+    if (mean_width(from_boost(piece)) >= kGeometryTolerance_m) return false;
+  return true;
 }
 
 }  // namespace pedroute

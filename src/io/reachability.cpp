@@ -1,12 +1,11 @@
 #include "io/reachability.hpp"
 
-#include <cmath>
 #include <map>
 
 #include <fmt/format.h>
 
-#include "field/distance_field.hpp"
 #include "field/grid.hpp"
+#include "field/reachable_cells.hpp"
 
 namespace pedroute {
 
@@ -20,15 +19,13 @@ void validate_reachability(const Scenario& scenario, const std::string& file_lab
     throw ScenarioError(file_label, "/grid/cell_size",
                         fmt::format("no grid cell of {} m has its centre in the walkable area", grid.spec.h));
 
-  // One distance map per target area, shared by all legs that end there.
-  std::map<std::string, std::vector<double>> maps;
-  auto distance_to_area = [&](const std::string& name) -> const std::vector<double>& {
+  // One reachability mask per target area, shared by all legs that end there. Only finiteness of the
+  // distance matters, so a flood fill stands in for Fast Marching (same cells, reachable_cells.hpp).
+  std::map<std::string, std::vector<std::uint8_t>> maps;
+  auto reachable_from = [&](const std::string& name) -> const std::vector<std::uint8_t>& {
     auto it = maps.find(name);
     if (it != maps.end()) return it->second;
-    const std::vector<int> sources = cells_in(grid, g.find_area(name)->polygon);
-    FastMarchingOptions options;
-    options.order = 1;  // only finiteness matters here
-    return maps.emplace(name, fast_marching(grid, sources, options)).first->second;
+    return maps.emplace(name, reachable_cells(grid, cells_in(grid, g.find_area(name)->polygon))).first->second;
   };
 
   for (std::size_t i = 0; i < scenario.demand.size(); ++i) {
@@ -52,9 +49,9 @@ void validate_reachability(const Scenario& scenario, const std::string& file_lab
       for (std::size_t k = 1; k < chains[c].size(); ++k) {
         const std::string& from = chains[c][k - 1];
         const std::string& to = chains[c][k];
-        const std::vector<double>& t = distance_to_area(to);
+        const std::vector<std::uint8_t>& reached = reachable_from(to);
         for (int cell : cells_in(grid, g.find_area(from)->polygon)) {
-          if (std::isfinite(t[cell])) continue;
+          if (reached[cell]) continue;
           const Vec2 p = grid.spec.centre(cell);
           throw ScenarioError(file_label, chain_ptrs[c][k],
                               fmt::format("area '{}' cannot be reached from area '{}' (e.g. from ({:.2f}, {:.2f})) "

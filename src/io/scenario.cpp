@@ -13,7 +13,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "geometry/cleanup.hpp"
+#include "geometry/tolerance.hpp"
 #include "io/files.hpp"
+#include "io/grid_limits.hpp"
 #include "io/reachability.hpp"
 #include "io/scenario.hpp"
 
@@ -190,15 +193,21 @@ class Parser {
 
   Vec2 point(const json& j, const std::string& ptr) const {
     if (!j.is_array() || j.size() != 2) fail(ptr, "a point must be an array [x, y]");
-    return {number(j[0], join(ptr, 0)), number(j[1], join(ptr, 1))};
+    return {coordinate(j[0], join(ptr, 0)), coordinate(j[1], join(ptr, 1))};
+  }
+
+  // Polygon algebra and grids are exact enough only within kMaxCoordinate_m (geometry/tolerance.hpp).
+  double coordinate(const json& j, const std::string& ptr) const {
+    const double v = number(j, ptr);
+    if (std::abs(v) > kMaxCoordinate_m)
+      fail(ptr, fmt::format("coordinate {} is too large: pedroute accepts |x|, |y| ≤ {:g} m", v, kMaxCoordinate_m));
+    return v;
   }
 
   Ring ring(const json& j, const std::string& ptr) const {
     array(j, ptr);
     Ring out;
     for (std::size_t i = 0; i < j.size(); ++i) out.push_back(point(j[i], join(ptr, i)));
-    // The closing point may repeat the first; our rings store it once.
-    if (out.size() > 1 && out.front().x == out.back().x && out.front().y == out.back().y) out.pop_back();
     return out;
   }
 
@@ -213,6 +222,12 @@ class Parser {
           fail(ptr, fmt::format("invalid polygon: self-intersecting (edge {}–{} crosses edge {}–{})", a, (a + 1) % n,
                                 b, (b + 1) % n));
       }
+  }
+
+  static std::vector<const Ring*> rings_of(const Polygon& p) {
+    std::vector<const Ring*> rings{&p.outer};
+    for (const Ring& h : p.holes) rings.push_back(&h);
+    return rings;
   }
 
   Polygon polygon(const json& j, const std::string& ptr) const {
@@ -237,10 +252,33 @@ class Parser {
       fail(ptr, fmt::format("a polygon must be an array of points, an object {{\"outer\", \"holes\"}} or a WKT "
                             "string, got {}", type_name(j)));
     }
+    // WKT text bypasses point(): its numbers get the same checks here.
+    for (const Ring* r : rings_of(p))
+      for (Vec2 q : *r)
+        if (!std::isfinite(q.x) || !std::isfinite(q.y) || std::abs(q.x) > kMaxCoordinate_m ||
+            std::abs(q.y) > kMaxCoordinate_m)
+          fail(ptr, fmt::format("point ({}, {}) is not finite or too large: pedroute accepts |x|, |y| ≤ {:g} m", q.x,
+                                q.y, kMaxCoordinate_m));
+    // Repeated and collinear points (the closing point too) within the tolerance go; our rings store
+    // each corner once. What is left must be a polygon, and not a sliver.
+    auto cleaned = [&](const Ring& r) {
+      Ring c = without_redundant_points(r);
+      if (r.size() >= 3 && c.size() < 3)
+        fail(ptr, fmt::format("invalid polygon: a sliver, it collapses to fewer than 3 points within the geometry "
+                              "tolerance of {:g} m",
+                              kGeometryTolerance_m));
+      return c;
+    };
+    p.outer = cleaned(p.outer);
+    for (Ring& h : p.holes) h = cleaned(h);
     ring_crossing(p.outer, ptr);
     for (const Ring& h : p.holes) ring_crossing(h, ptr);
     if (const std::string problem = polygon_problem(p); !problem.empty())
       fail(ptr, fmt::format("invalid polygon: {}", problem));
+    if (const double w = mean_width(p); w < kGeometryTolerance_m)
+      fail(ptr, fmt::format("invalid polygon: a sliver, {:.2g} m wide on average (2 x area / perimeter), thinner than "
+                            "the geometry tolerance of {:g} m",
+                            w, kGeometryTolerance_m));
     return p;
   }
 
@@ -252,12 +290,13 @@ class Parser {
 // Sections
 
 GridSettings parse_grid(const Parser& P, const json& j, const std::string& ptr) {
-  P.object(j, ptr, {"cell_size", "wall_penalty", "wall_penalty_range", "wall_penalty_min_speed"});
+  P.object(j, ptr, {"cell_size", "wall_penalty", "wall_penalty_range", "wall_penalty_min_speed", "memory_limit_mb"});
   GridSettings g;
   P.opt(j, ptr, "cell_size", g.cell_size, {0.0, 5.0, true, false});
   P.opt(j, ptr, "wall_penalty", g.wall_penalty);
   P.opt(j, ptr, "wall_penalty_range", g.wall_penalty_range, kNonNegative);
   P.opt(j, ptr, "wall_penalty_min_speed", g.wall_penalty_min_speed, {0.0, 1.0, true, false});
+  P.opt(j, ptr, "memory_limit_mb", g.memory_limit_mb, kPositive);
   return g;
 }
 
@@ -360,6 +399,15 @@ ModelSettings parse_model(const Parser& P, const json& j, const std::string& ptr
   return m;
 }
 
+// polygon_within_walkable, with a failure of the polygon algebra reported at the area.
+bool area_within_walkable(const Parser& P, const Geometry& g, const Polygon& area, const std::string& ptr) {
+  try {
+    return polygon_within_walkable(g, area);
+  } catch (const std::exception& e) {
+    P.fail(ptr, fmt::format("cannot compare the area with the walkable region: {}", e.what()));
+  }
+}
+
 Geometry parse_geometry(const Parser& P, const json& j, const std::string& ptr) {
   P.object(j, ptr, {"walkable", "obstacles", "areas", "lines"}, {"walkable"});
   Geometry g;
@@ -386,7 +434,7 @@ Geometry parse_geometry(const Parser& P, const json& j, const std::string& ptr) 
       a.kind = *area_kind_from_string(
           P.choice(aj["kind"], join(ip, "kind"), {"origin", "destination", "intermediate", "measurement"}));
       a.polygon = P.polygon(aj["polygon"], join(ip, "polygon"));
-      if (!polygon_within_walkable(g, a.polygon))
+      if (!area_within_walkable(P, g, a.polygon, join(ip, "polygon")))
         P.fail(join(ip, "polygon"), fmt::format("area '{}' is not inside the walkable area (it leaves the walkable "
                                                 "polygons or overlaps an obstacle)", a.name));
       g.areas.push_back(std::move(a));
@@ -406,9 +454,10 @@ Geometry parse_geometry(const Parser& P, const json& j, const std::string& ptr) 
       if (!names.insert(line.name).second) P.fail(join(ip, "name"), fmt::format("line name '{}' is used twice", line.name));
       line.segment.a = P.point(lj["from"], join(ip, "from"));
       line.segment.b = P.point(lj["to"], join(ip, "to"));
-      if (norm(line.segment.b - line.segment.a) <= 1e-9) P.fail(join(ip, "to"), "a line needs two distinct points");
+      const double tol = kGeometryTolerance_m;
+      if (norm(line.segment.b - line.segment.a) < tol) P.fail(join(ip, "to"), "a line needs two distinct points");
       for (const auto& [key, p] : {std::pair{"from", line.segment.a}, std::pair{"to", line.segment.b}})
-        if (p.x < box.min.x - 1e-9 || p.x > box.max.x + 1e-9 || p.y < box.min.y - 1e-9 || p.y > box.max.y + 1e-9)
+        if (p.x < box.min.x - tol || p.x > box.max.x + tol || p.y < box.min.y - tol || p.y > box.max.y + tol)
           P.fail(join(ip, key), "point lies outside the bounding box of the walkable area");
       g.lines.push_back(std::move(line));
     }
@@ -667,6 +716,11 @@ json parse_json(const Parser& P, const std::string& text) {
     if (const std::size_t col = what.find("column "); col != std::string::npos)
       if (const std::size_t colon = what.find(": ", col); colon != std::string::npos) what = what.substr(colon + 2);
     P.fail("/", fmt::format("malformed JSON at {}: {}", text_position(text, e.byte > 0 ? e.byte - 1 : 0), what));
+  } catch (const json::exception& e) {
+    // A number beyond double range ("1e999"): nlohmann stops at the value the frames point to.
+    std::string what = e.what();
+    if (const std::size_t close = what.find("] "); close != std::string::npos) what = what.substr(close + 2);
+    P.fail(path(stack.size()), fmt::format("{} (numbers must fit a double)", what));
   }
 }
 
@@ -808,6 +862,7 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file_la
   if (root.contains("dynamic_potential"))
     s.dynamic_potential = parse_dynamic(P, root["dynamic_potential"], "/dynamic_potential");
   if (root.contains("output")) s.output = parse_output(P, root["output"], "/output");
+  validate_grid_size(s, file_label);  // before anything rasterises
   validate_reachability(s, file_label);
   return s;
 }
@@ -845,7 +900,8 @@ std::string scenario_to_json(const Scenario& s) {
   root["grid"] = json{{"cell_size", s.grid.cell_size},
                       {"wall_penalty", s.grid.wall_penalty},
                       {"wall_penalty_range", s.grid.wall_penalty_range},
-                      {"wall_penalty_min_speed", s.grid.wall_penalty_min_speed}};
+                      {"wall_penalty_min_speed", s.grid.wall_penalty_min_speed},
+                      {"memory_limit_mb", s.grid.memory_limit_mb}};
 
   root["demand"] = json::array();
   for (const DemandGroup& d : s.demand) {

@@ -1,0 +1,96 @@
+#include "geometry/cleanup.hpp"
+
+#include <cmath>
+
+namespace pedroute {
+namespace {
+
+double signed_area(const Ring& r) {
+  double a = 0.0;
+  for (std::size_t i = 0, n = r.size(); i < n; ++i) a += cross(r[i], r[(i + 1) % n]);
+  return 0.5 * a;
+}
+
+double perimeter(const Ring& r) {
+  double p = 0.0;
+  for (std::size_t i = 0, n = r.size(); i < n; ++i) p += norm(r[(i + 1) % n] - r[i]);
+  return p;
+}
+
+double distance(const Segment& s, Vec2 p) { return norm(closest_point(s, p) - p); }
+
+void for_each_ring(const Polygon& p, auto&& fn) {
+  fn(p.outer);
+  for (const Ring& h : p.holes) fn(h);
+}
+
+}  // namespace
+
+Ring without_redundant_points(const Ring& ring, double tol) {
+  Ring out;
+  for (Vec2 p : ring)
+    if (out.empty() || norm(p - out.back()) >= tol) out.push_back(p);
+  while (out.size() > 1 && norm(out.front() - out.back()) < tol) out.pop_back();
+  // Drop vertices on (or within tol of) the segment between their neighbours until none is left;
+  // each removal can make the next neighbour collinear, so sweep until a pass removes nothing.
+  for (bool removed = true; removed && out.size() >= 3;) {
+    removed = false;
+    for (std::size_t i = 0; i < out.size() && out.size() >= 3;) {
+      const std::size_t n = out.size();
+      const Vec2 prev = out[(i + n - 1) % n], next = out[(i + 1) % n];
+      if (distance({prev, next}, out[i]) < tol) {
+        out.erase(out.begin() + static_cast<std::ptrdiff_t>(i));
+        removed = true;
+      } else {
+        ++i;
+      }
+    }
+  }
+  return out;
+}
+
+double mean_width(const Ring& ring) {
+  const double p = perimeter(ring);
+  return p > 0.0 ? 2.0 * std::abs(signed_area(ring)) / p : 0.0;
+}
+
+double mean_width(const Polygon& polygon) {
+  double area = std::abs(signed_area(polygon.outer)), length = perimeter(polygon.outer);
+  for (const Ring& h : polygon.holes) area -= std::abs(signed_area(h)), length += perimeter(h);
+  return length > 0.0 ? 2.0 * std::max(area, 0.0) / length : 0.0;
+}
+
+std::vector<Polygon> snapped(std::vector<Polygon> polygons, double tol) {
+  for (std::size_t k = 1; k < polygons.size(); ++k) {
+    auto snap = [&](Vec2& v) {
+      for (std::size_t e = 0; e < k; ++e) {  // a vertex first: corners stay corners
+        bool done = false;
+        for_each_ring(polygons[e], [&](const Ring& r) {
+          for (Vec2 q : r)
+            if (!done && norm(q - v) < tol) v = q, done = true;
+        });
+        if (done) return;
+      }
+      for (std::size_t e = 0; e < k; ++e) {
+        bool done = false;
+        for_each_ring(polygons[e], [&](const Ring& r) {
+          for (std::size_t i = 0, n = r.size(); i < n && !done; ++i) {
+            const Segment s{r[i], r[(i + 1) % n]};
+            if (distance(s, v) >= tol) continue;
+            // Exactly on the edge's line already (always so for axis-parallel drawings): leave every
+            // bit as it is; a projection would only add rounding.
+            if (cross(s.b - s.a, v - s.a) != 0.0) v = closest_point(s, v);
+            done = true;
+          }
+        });
+        if (done) return;
+      }
+    };
+    for (Vec2& v : polygons[k].outer) snap(v);
+    for (Ring& h : polygons[k].holes)
+      for (Vec2& v : h) snap(v);
+  }
+  return polygons;
+}
+
+}  // namespace pedroute
