@@ -17,6 +17,13 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Werror)
 
+# The fuzz build (preset "fuzz", clang) holds only the libFuzzer targets: fuzz/CMakeLists.txt.
+option(PEDROUTE_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
+if(PEDROUTE_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -32,3 +32,8 @@ endif()
 add_test(NAME mpi_replications_identical
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_identical.sh $<TARGET_FILE:pedroute> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
 set_tests_properties(mpi_replications_identical PROPERTIES LABELS "validation;mpi" TIMEOUT 600)
+
+# Fuzzing in the quick CI run: fuzz/run.sh builds the clang target (preset "fuzz"), replays the
+# committed regressions and runs a fixed budget from the seed corpus (docs/robustness.md).
+add_test(NAME fuzz_scenario_quick COMMAND ${CMAKE_SOURCE_DIR}/fuzz/run.sh quick)
+set_tests_properties(fuzz_scenario_quick PROPERTIES LABELS fuzz TIMEOUT 900)

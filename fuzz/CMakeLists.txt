@@ -1,0 +1,31 @@
+# libFuzzer target for the scenario parser and validator, with AddressSanitizer and UBSan (clang only:
+# `cmake --preset fuzz`; fuzz/run.sh builds and runs it; docs/robustness.md).
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "PEDROUTE_FUZZ needs clang: cmake --preset fuzz")
+endif()
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+
+# What parse_scenario() reaches: the scenario file and the geometry, grid and model code it validates
+# with — not the whole library, so that the instrumented build stays short.
+set(FUZZ_LIBRARY_SOURCES
+  ${CMAKE_SOURCE_DIR}/src/io/scenario.cpp
+  ${CMAKE_SOURCE_DIR}/src/io/scenario_types.cpp
+  ${CMAKE_SOURCE_DIR}/src/io/reachability.cpp
+  ${CMAKE_SOURCE_DIR}/src/io/grid_limits.cpp
+  ${CMAKE_SOURCE_DIR}/src/io/files.cpp
+  ${CMAKE_SOURCE_DIR}/src/geometry/geometry.cpp
+  ${CMAKE_SOURCE_DIR}/src/geometry/cleanup.cpp
+  ${CMAKE_SOURCE_DIR}/src/field/grid.cpp
+  ${CMAKE_SOURCE_DIR}/src/field/grid_size.cpp
+  ${CMAKE_SOURCE_DIR}/src/field/reachable_cells.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/parameters.cpp)
+set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+
+add_executable(pedroute_scenario_fuzzer ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fuzzer.cpp ${FUZZ_LIBRARY_SOURCES})
+target_include_directories(pedroute_scenario_fuzzer PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(pedroute_scenario_fuzzer PRIVATE ${FUZZ_FLAGS} -g -O1 -fno-math-errno)
+target_link_options(pedroute_scenario_fuzzer PRIVATE ${FUZZ_FLAGS})
+target_link_libraries(pedroute_scenario_fuzzer PRIVATE Boost::headers nlohmann_json::nlohmann_json fmt::fmt)
+set_target_properties(pedroute_scenario_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

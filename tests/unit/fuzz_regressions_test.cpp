@@ -1,0 +1,51 @@
+// Every input the fuzzer ever turned into a crash (fuzz/regressions/) and every seed of its corpus
+// gets the fuzz target's verdict here too, in the ordinary build: a Scenario whose --expand output
+// parses back to itself, or a ScenarioError naming the file and a JSON pointer — nothing else.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "io/files.hpp"
+#include "io/scenario.hpp"
+
+namespace pedroute {
+namespace {
+
+namespace fs = std::filesystem;
+
+int check_every_input_in(const fs::path& dir) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (!entry.is_regular_file()) continue;
+    ++count;
+    SCOPED_TRACE(entry.path().string());
+    const std::string text = read_file(entry.path());
+    std::string expanded;
+    try {
+      expanded = scenario_to_json(parse_scenario(text, "fuzz.json"));
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(e.file(), "fuzz.json");
+      EXPECT_EQ(e.pointer().substr(0, 1), "/") << e.what();
+      continue;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not a ScenarioError: " << e.what();
+      continue;
+    }
+    EXPECT_EQ(scenario_to_json(parse_scenario(expanded, "expanded.json")), expanded);
+  }
+  return count;
+}
+
+// Inputs that once ended otherwise (exit 1, a crash): coordinates near the largest double, a number
+// beyond double range, a grid past 2^31 cells; and whatever the fuzzer finds later.
+TEST(FuzzInputs, RegressionsEndInAScenarioOrAPointedError) {
+  EXPECT_GE(check_every_input_in(fs::path(PEDROUTE_SOURCE_DIR) / "fuzz" / "regressions"), 3);
+}
+
+TEST(FuzzInputs, SeedCorpusEndsInAScenarioOrAPointedError) {
+  EXPECT_GE(check_every_input_in(fs::path(PEDROUTE_SOURCE_DIR) / "fuzz" / "corpus" / "scenario"), 5);
+}
+
+}  // namespace
+}  // namespace pedroute
