@@ -2,7 +2,11 @@
 // 321 pedestrians at 2.5 P/m², built in code) and a large hall with 10 000 pedestrians at 2.5 P/m²,
 // each with 1 and 2 threads. Counters: agent_steps/s (rate) and per-thread figures.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <ctime>
+#include <fstream>
 
 #include "sim/simulation.hpp"
 
@@ -57,11 +61,24 @@ World hall_world(double max_time) {
   return build_world(sc);
 }
 
+// Resident memory of this process [bytes] (/proc/self/statm, second field, in pages).
+double resident_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  double size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
+// Counts agent-steps, and records the resident memory when the first frame is written (every
+// per-run buffer then exists) with the pedestrians then present.
 class StepCounter final : public FrameSink {
  public:
   bool wants(long) const override { return true; }
-  void write(const AgentsView& v) override { agent_steps += static_cast<double>(v.size()); }
-  double agent_steps = 0;
+  void write(const AgentsView& v) override {
+    if (first_frame_bytes < 0) first_frame_bytes = resident_bytes(), pedestrians = static_cast<double>(v.size());
+    agent_steps += static_cast<double>(v.size());
+  }
+  double agent_steps = 0, first_frame_bytes = -1, pedestrians = 0;
 };
 
 double process_cpu_s() {
@@ -71,21 +88,26 @@ double process_cpu_s() {
 }
 
 void run(benchmark::State& state, const World& world) {
-  double total = 0;
+  double total = 0, per_pedestrian = 0;
   const double cpu0 = process_cpu_s();
   for (auto _ : state) {
     StepCounter counter;
     RunOptions o;
     o.threads = static_cast<int>(state.range(0));
     o.trajectories = &counter;
+    const double before = resident_bytes();
     const RunResult r = simulate(world, o);
     benchmark::DoNotOptimize(r.end_time_s);
     total += counter.agent_steps;
+    per_pedestrian = (counter.first_frame_bytes - before) / std::max(1.0, counter.pedestrians);
   }
   // Wall-clock rate (sensitive to other load on the machine) and rate per CPU-second of all threads
   // of the process (the "per core" figure; includes placement and setup).
   state.counters["agent_steps/s"] = benchmark::Counter(total, benchmark::Counter::kIsRate);
   state.counters["agent_steps/cpu_s"] = total / (process_cpu_s() - cpu0);
+  // Resident growth per pedestrian of the last run (meaningful for the first run in a process only:
+  // later runs reuse freed memory).
+  state.counters["bytes/pedestrian"] = per_pedestrian;
   state.counters["threads"] = static_cast<double>(state.range(0));
 }
 
@@ -102,6 +124,24 @@ void BM_SimHall10000(benchmark::State& state) {
   run(state, world);
 }
 BENCHMARK(BM_SimHall10000)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// 100 000 pedestrians at 2.5 P/m² in a 240 m x 200 m hall (2.1 M cells), first 3 s: agent-steps/s
+// and the memory of a run per pedestrian (resident growth from before the run to its first frame,
+// over the pedestrians then present; placement, agent arrays, neighbour grid, forces).
+World hall_100k_world(double max_time) {
+  Scenario sc = base({rect(0, 0, 240, 200)}, {},
+                     {{"origin", AreaKind::Origin, rect(0, 0, 200, 200)},
+                      {"destination", AreaKind::Destination, rect(238, 0, 240, 200)}},
+                     100000);
+  sc.model.max_time_s = max_time;
+  return build_world(sc);
+}
+
+void BM_SimHall100000(benchmark::State& state) {
+  static const World world = hall_100k_world(3.0);
+  run(state, world);
+}
+BENCHMARK(BM_SimHall100000)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 }  // namespace pedroute
