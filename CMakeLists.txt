@@ -40,8 +40,11 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 file(GLOB_RECURSE PEDROUTE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 # src/distributed is its own library: only it sees MPI's headers and flags.
 list(FILTER PEDROUTE_SOURCES EXCLUDE REGEX "/src/distributed/")
-# Position-independent: the libraries also go into the Python module (python/).
+# Position-independent: the libraries also go into the Python module (python/). Without semantic
+# interposition, calls inside a library are direct and inlinable as under -fPIE (the executables'
+# default), so the simulator pays nothing for it.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 add_library(pedroute_distributed STATIC ${CMAKE_SOURCE_DIR}/src/distributed/ranks.cpp)
 target_include_directories(pedroute_distributed PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(pedroute_distributed PRIVATE MPI::MPI_CXX)
