@@ -9,6 +9,7 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -79,7 +80,9 @@ TEST(ViewPacking, QuantisedPositionsAreWithinHalfAStep) {
 class ViewRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / "pedroute_view_test_run";
+    // One directory per process: ctest runs every test of this suite in a process of its own, in
+    // parallel, and a shared directory would be removed under another test's feet.
+    dir_ = fs::temp_directory_path() / ("pedroute_view_test_run_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     world_ = new World(build_world(load_scenario(kBottleneck)));
