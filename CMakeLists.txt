@@ -36,25 +36,13 @@ find_package(Threads REQUIRED)
 # Distributed replications (src/distributed/): Open MPI from Debian; the binary runs without mpirun too.
 find_package(MPI REQUIRED COMPONENTS CXX)
 
-# One library; each folder of src/ is a module (see its header comments).
-file(GLOB_RECURSE PEDROUTE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-# src/distributed is its own library: only it sees MPI's headers and flags.
-list(FILTER PEDROUTE_SOURCES EXCLUDE REGEX "/src/distributed/")
 # Position-independent: the libraries also go into the Python module (python/). Without semantic
 # interposition, calls inside a library are direct and inlinable as under -fPIE (the executables'
 # default), so the simulator pays nothing for it.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_options(-fno-semantic-interposition)
-add_library(pedroute_distributed STATIC ${CMAKE_SOURCE_DIR}/src/distributed/ranks.cpp)
-target_include_directories(pedroute_distributed PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(pedroute_distributed PRIVATE MPI::MPI_CXX)
-add_library(pedroute_lib STATIC ${PEDROUTE_SOURCES})
-target_include_directories(pedroute_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
-# No code reads errno after a math call; without it GCC inlines sqrt without a libm fallback branch.
-target_compile_options(pedroute_lib PRIVATE -fno-math-errno)
-target_link_libraries(pedroute_lib
-  PUBLIC fmt::fmt TBB::tbb Threads::Threads pedroute_distributed
-  PRIVATE Boost::headers nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::CAIRO)
+# One static library per folder of src/, linked one way (cmake/modules.cmake, docs/architecture.md).
+include(cmake/modules.cmake)
 include(cmake/viewer_assets.cmake)  # the viewer page (src/view/web) as a generated header
 
 file(GLOB PEDROUTE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/pedroute/*.cpp)

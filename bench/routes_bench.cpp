@@ -2,7 +2,7 @@
 // the whole generate_routes (7 distance maps, 3 slice graphs, 6 outlines), and its parts.
 #include <benchmark/benchmark.h>
 
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "routes/route_generator.hpp"
 #include "routes/slice_graph.hpp"
 

@@ -8,6 +8,7 @@
 #include <ctime>
 #include <fstream>
 
+#include "scenario/scenario.hpp"
 #include "sim/simulation.hpp"
 
 namespace pedroute {

@@ -10,17 +10,22 @@ find_package(fmt REQUIRED)
 # What parse_scenario() reaches: the scenario file and the geometry, grid and model code it validates
 # with — not the whole library, so that the instrumented build stays short.
 set(FUZZ_LIBRARY_SOURCES
-  ${CMAKE_SOURCE_DIR}/src/io/scenario.cpp
-  ${CMAKE_SOURCE_DIR}/src/io/scenario_types.cpp
-  ${CMAKE_SOURCE_DIR}/src/io/reachability.cpp
-  ${CMAKE_SOURCE_DIR}/src/io/grid_limits.cpp
-  ${CMAKE_SOURCE_DIR}/src/io/files.cpp
+  ${CMAKE_SOURCE_DIR}/src/scenario/scenario.cpp
+  ${CMAKE_SOURCE_DIR}/src/scenario/scenario_error.cpp
+  ${CMAKE_SOURCE_DIR}/src/scenario/suggestion.cpp
+  ${CMAKE_SOURCE_DIR}/src/scenario/validate.cpp
+  ${CMAKE_SOURCE_DIR}/src/scenario/grid_limits.cpp
+  ${CMAKE_SOURCE_DIR}/src/common/files.cpp
+  ${CMAKE_SOURCE_DIR}/src/assign/assignment_settings.cpp
+  ${CMAKE_SOURCE_DIR}/src/dynamic/dynamic_settings.cpp
   ${CMAKE_SOURCE_DIR}/src/geometry/geometry.cpp
   ${CMAKE_SOURCE_DIR}/src/geometry/cleanup.cpp
   ${CMAKE_SOURCE_DIR}/src/field/grid.cpp
   ${CMAKE_SOURCE_DIR}/src/field/grid_size.cpp
   ${CMAKE_SOURCE_DIR}/src/field/reachable_cells.cpp
-  ${CMAKE_SOURCE_DIR}/src/model/parameters.cpp)
+  ${CMAKE_SOURCE_DIR}/src/model/parameters.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/pedestrian_type.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/model_settings.cpp)
 set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 add_executable(pedroute_scenario_fuzzer ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fuzzer.cpp ${FUZZ_LIBRARY_SOURCES})

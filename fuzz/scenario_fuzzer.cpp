@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -18,9 +18,10 @@
 #include "field/distance_field.hpp"
 #include "field/grid.hpp"
 #include "geometry/geometry.hpp"
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "routes/route_generator.hpp"
-#include "routes/route_output.hpp"
+#include "outputs/route_files.hpp"
+#include "scenario/scenario_routes.hpp"
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
 
@@ -115,9 +116,7 @@ py::list routes_py(const Scenario& scenario) {
   RouteSet set;
   {
     py::gil_scoped_release release;
-    RouteGeneratorSettings settings = scenario.routes;
-    settings.slice_m = std::min(settings.slice_m, settings.band_width_m);  // as `pedroute routes`
-    set = generate_scenario_routes(scenario, rasterise(scenario.geometry, scenario.grid.cell_size), settings);
+    set = with_generated_routes(scenario, scenario.routes).routes;  // as `pedroute routes`
   }
   py::list out;
   for (const Route& r : set.routes) {
@@ -141,11 +140,7 @@ py::list routes_py(const Scenario& scenario) {
 }
 
 Scenario with_routes_py_nogil(const Scenario& scenario) {
-  Scenario out = scenario;
-  RouteGeneratorSettings settings = scenario.routes;
-  settings.slice_m = std::min(settings.slice_m, settings.band_width_m);
-  apply_routes(out, generate_scenario_routes(scenario, rasterise(scenario.geometry, scenario.grid.cell_size), settings));
-  return out;
+  return with_generated_routes(scenario, scenario.routes).scenario;
 }
 
 Scenario with_routes_py(const Scenario& scenario) {

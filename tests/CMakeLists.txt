@@ -49,3 +49,14 @@ set_tests_properties(viewer_in_browser PROPERTIES LABELS browser TIMEOUT 300)
 # committed regressions and runs a fixed budget from the seed corpus (docs/robustness.md).
 add_test(NAME fuzz_scenario_quick COMMAND ${CMAKE_SOURCE_DIR}/fuzz/run.sh quick)
 set_tests_properties(fuzz_scenario_quick PROPERTIES LABELS fuzz TIMEOUT 900)
+
+# The module graph (cmake/modules.cmake): the real tree follows it, and the check rejects a fixture
+# whose lower module includes a higher one (so the check can fail: the test passes only on that violation's message).
+add_test(NAME module_graph.includes_follow_the_graph COMMAND ${PEDROUTE_CHECK_INCLUDES})
+add_test(NAME module_graph.rejects_a_backward_include
+         COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/module_graph_backward/src
+                 -DGRAPH_FILE=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/module_graph_backward/graph.txt
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_includes.cmake)
+set_tests_properties(module_graph.rejects_a_backward_include PROPERTIES
+                     PASS_REGULAR_EXPRESSION "src/low/low.hpp: #include \"high/high.hpp\": module low may include only low")
+set_tests_properties(module_graph.includes_follow_the_graph module_graph.rejects_a_backward_include PROPERTIES LABELS unit)

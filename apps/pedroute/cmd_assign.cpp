@@ -11,13 +11,14 @@
 #include <fmt/format.h>
 
 #include "assign/assignment.hpp"
-#include "assign/assignment_output.hpp"
+#include "outputs/assignment_files.hpp"
 #include "assign/simulation_costs.hpp"
 #include "commands.hpp"
 #include "rank_output.hpp"
-#include "io/progress.hpp"
-#include "io/scenario.hpp"
-#include "routes/route_output.hpp"
+#include "common/progress.hpp"
+#include "scenario/scenario.hpp"
+#include "outputs/route_files.hpp"
+#include "scenario/scenario_routes.hpp"
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
 
@@ -35,7 +36,7 @@ void add_assign_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "output directory")->required();
   cmd->add_option("--group", args->group, "demand group to assign (default: the first with routes)");
   cmd->add_option("--method", args->method, "seed | gawron | msa | vissim (default: the scenario's)")
-      ->check(CLI::IsMember({"seed", "gawron", "msa", "vissim"}));
+      ->check(CLI::IsMember(method_names()));
   cmd->add_option("--init", args->init, "equal | shortest-97 | both (both: Figs. 7 and 8)")
       ->check(CLI::IsMember({"equal", "shortest-97", "both"}));
   cmd->add_option("--replications", args->replications, "runs averaged per iteration (default: the scenario's)")
@@ -48,12 +49,9 @@ void add_assign_command(CLI::App& app) {
     Scenario scenario = load_scenario(args->scenario);
     // A scenario without routes gets them from the route generator (as `pedroute routes` would).
     if (std::none_of(scenario.demand.begin(), scenario.demand.end(), [](const DemandGroup& d) { return !d.routes.empty(); })) {
-      RouteGeneratorSettings route_settings = scenario.routes;
-      route_settings.slice_m = std::min(route_settings.slice_m, route_settings.band_width_m);
-      const RouteSet routes =
-          generate_scenario_routes(scenario, rasterise(scenario.geometry, scenario.grid.cell_size), route_settings);
-      apply_routes(scenario, routes);
-      fmt::print("the scenario lists no routes: generated {} (as `pedroute routes` does)\n", routes.routes.size());
+      GeneratedRoutes generated = with_generated_routes(scenario, scenario.routes);
+      fmt::print("the scenario lists no routes: generated {} (as `pedroute routes` does)\n", generated.routes.routes.size());
+      scenario = std::move(generated.scenario);
     }
     int group = -1;
     for (int g = 0; g < static_cast<int>(scenario.demand.size()); ++g) {
@@ -72,11 +70,7 @@ void add_assign_command(CLI::App& app) {
     if (demand.count <= 0) throw ScenarioError(args->scenario, pointer + "/count", "assignment needs a count > 0");
 
     AssignmentSettings settings = scenario.assignment;
-    static const std::map<std::string, AssignmentMethod> methods{{"seed", AssignmentMethod::Seed},
-                                                                 {"gawron", AssignmentMethod::Gawron},
-                                                                 {"msa", AssignmentMethod::Msa},
-                                                                 {"vissim", AssignmentMethod::Vissim}};
-    if (!args->method.empty()) settings.method = methods.at(args->method);
+    if (!args->method.empty()) settings.method = *method_from_name(args->method);
     if (args->replications > 0) settings.replications = args->replications;
     if (args->max_iterations > 0) settings.max_iterations = args->max_iterations;
     std::vector<std::string> names;

@@ -8,8 +8,8 @@
 
 #include "commands.hpp"
 #include "rank_output.hpp"
-#include "io/files.hpp"
-#include "io/progress.hpp"
+#include "common/files.hpp"
+#include "common/progress.hpp"
 #include "study/calibration.hpp"
 
 namespace pedroute::cli {

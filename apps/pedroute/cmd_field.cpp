@@ -6,8 +6,8 @@
 
 #include "commands.hpp"
 #include "field/distance_field.hpp"
-#include "io/field_io.hpp"
-#include "io/scenario.hpp"
+#include "outputs/field_files.hpp"
+#include "scenario/scenario.hpp"
 #include "render/figures.hpp"
 
 namespace pedroute::cli {

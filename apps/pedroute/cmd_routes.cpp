@@ -8,9 +8,10 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "io/files.hpp"
-#include "io/scenario.hpp"
-#include "routes/route_output.hpp"
+#include "common/files.hpp"
+#include "scenario/scenario.hpp"
+#include "outputs/route_files.hpp"
+#include "scenario/scenario_routes.hpp"
 
 namespace pedroute::cli {
 
@@ -30,12 +31,13 @@ void add_routes_command(CLI::App& app) {
                 "cut areas on the plain geodesic distance, even if the scenario uses the wall penalty");
   cmd->callback([args] {
     Scenario scenario = load_scenario(args->scenario);
-    RouteGeneratorSettings settings = scenario.routes;
-    if (args->band_width > 0.0) settings.band_width_m = args->band_width;
-    settings.slice_m = std::min(settings.slice_m, settings.band_width_m);
-    const Grid grid = rasterise(scenario.geometry, scenario.grid.cell_size);
+    RouteGeneratorSettings requested = scenario.routes;
+    if (args->band_width > 0.0) requested.band_width_m = args->band_width;
+    const GeneratedRoutes generated = with_generated_routes(scenario, requested, args->geodesic);
+    const RouteGeneratorSettings& settings = generated.settings;
+    const Grid& grid = generated.grid;
+    const RouteSet& routes = generated.routes;
     const bool wall_penalty = scenario.grid.wall_penalty && !args->geodesic;
-    const RouteSet routes = generate_scenario_routes(scenario, grid, settings, args->geodesic);
 
     const std::filesystem::path out(args->out);
     create_output_directory(out);
@@ -43,10 +45,7 @@ void add_routes_command(CLI::App& app) {
     const std::string name = scenario.name.empty() ? args->scenario : scenario.name;
     render_routes(out / "routes.png", scenario, grid, routes,
                   fmt::format("{}: {} route(s), Δ = {:g} m", name, routes.routes.size(), settings.band_width_m));
-    Scenario with_routes = scenario;
-    apply_routes(with_routes, routes);
-    with_routes.routes = settings;
-    write_file_atomically(out / "scenario-with-routes.json", scenario_to_json(with_routes));
+    write_file_atomically(out / "scenario-with-routes.json", scenario_to_json(generated.scenario));
 
     for (const Route& r : routes.routes) {
       std::string via;

@@ -7,12 +7,12 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "io/files.hpp"
-#include "io/results.hpp"
-#include "io/scenario.hpp"
+#include "common/files.hpp"
+#include "outputs/run_results.hpp"
+#include "scenario/scenario.hpp"
 #include "render/figures.hpp"
 #include "sim/simulation.hpp"
-#include "sim/trajectory_writer.hpp"
+#include "outputs/trajectory_writer.hpp"
 
 namespace pedroute::cli {
 
@@ -36,8 +36,9 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--density-times", args->density_times, "density maps at these times [s] (default: the scenario's)")
       ->delimiter(',');
   cmd->callback([args] {
-    const World world = build_world(load_scenario(args->scenario));
-    const Scenario& s = world.scenario;
+    const Scenario scenario = load_scenario(args->scenario);
+    const World world = build_world(scenario);
+    const SimulationInput& s = world.input;
     if (args->view && (args->no_trajectories || !s.output.trajectories))
       throw CLI::ValidationError("--view", "needs the trajectory file (no --no-trajectories, output.trajectories true)");
     const std::filesystem::path out(args->out);
@@ -53,10 +54,15 @@ void add_simulate_command(CLI::App& app) {
                                                   s.model.time_step_s, out / "trajectories.csv");
       options.trajectories = writer.get();
     }
-    const RunResult result = simulate(world, options);
+    RunResult result;
+    try {
+      result = simulate(world, options);
+    } catch (const PlacementError& e) {
+      throw ScenarioError(args->scenario, fmt::format("/demand/{}/count", e.group()), e.what());
+    }
     if (writer) writer->finish();
     write_run_outputs(out, world, result, args->seed);
-    if (args->view) write_run_view({out}, out / "view.html", 5.0, &s, "");
+    if (args->view) write_run_view({out}, out / "view.html", 5.0, &scenario, "");
     for (const DensityMap& m : result.density_maps) {
       std::string png = density_file_name(m.time_s);
       png.replace(png.size() - 4, 4, ".png");
@@ -65,7 +71,7 @@ void add_simulate_command(CLI::App& app) {
     }
     const TimeStats global = travel_time_stats(result, false);
     fmt::print("{}: {} pedestrians, {} arrived, mean travel time {:.1f} s, last arrival {:.1f} s{} -> {}\n", s.name,
-               result.pedestrians.size(), global.count, global.mean, global.max,
+               result.pedestrians.size(), global.count, global.mean, result.last_arrival_s(),
                result.timed_out ? fmt::format(" (stopped at {:g} s with {} present)", result.end_time_s, result.present_at_end) : "",
                out.string());
   });

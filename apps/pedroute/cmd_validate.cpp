@@ -7,7 +7,7 @@
 
 #include "commands.hpp"
 #include "field/grid.hpp"
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace pedroute::cli {
 namespace {

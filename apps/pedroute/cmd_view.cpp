@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "view/page.hpp"
 #include "view/trajectory_reader.hpp"
 

@@ -8,7 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace pedroute::cli {
 

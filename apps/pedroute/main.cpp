@@ -6,8 +6,9 @@
 
 #include "commands.hpp"
 #include "distributed/ranks.hpp"
-#include "io/files.hpp"
-#include "io/scenario.hpp"
+#include "common/files.hpp"
+#include "scenario/scenario.hpp"
+#include "sim/placement_error.hpp"
 #include "study/study.hpp"
 
 int main(int argc, char** argv) {
@@ -46,6 +47,9 @@ int main(int argc, char** argv) {
     return 130;
   } catch (const std::filesystem::filesystem_error& e) {  // the same, from a file operation not wrapped above
     fmt::print(stderr, "error: {}: {}\n", e.path1().string(), e.code().message());
+    return 2;
+  } catch (const pedroute::PlacementError& e) {  // a command that knows its file reports a ScenarioError
+    fmt::print(stderr, "error: /demand/{}/count: {}\n", e.group(), e.what());
     return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());

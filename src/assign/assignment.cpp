@@ -1,6 +1,7 @@
 #include "assign/assignment.hpp"
 
-#include "sim/simulation.hpp"
+#include "common/apportion.hpp"
+#include "model/random.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,13 +20,6 @@ namespace pedroute {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 bool known(double t) { return std::isfinite(t); }
 
@@ -163,16 +157,6 @@ std::vector<double> vissim_update(const MethodParameters& mp, std::vector<double
 
 }  // namespace
 
-std::string method_name(AssignmentMethod method) {
-  switch (method) {
-    case AssignmentMethod::Seed: return "seed";
-    case AssignmentMethod::Gawron: return "gawron";
-    case AssignmentMethod::Msa: return "msa";
-    case AssignmentMethod::Vissim: return "vissim";
-  }
-  return "unknown";
-}
-
 std::vector<double> initial_shares(const std::string& init, int n_routes) {
   if (n_routes <= 0) throw std::invalid_argument("assignment: need at least one route");
   if (init == "equal") return std::vector<double>(n_routes, 1.0 / n_routes);
@@ -189,7 +173,7 @@ std::vector<int> shares_to_counts(const std::vector<double>& shares, int total, 
   const int n = static_cast<int>(shares.size());
   if (n == 0) throw std::invalid_argument("assignment: no routes");
   if (total < 0) throw std::invalid_argument("assignment: negative pedestrian count");
-  // The simulator's own largest-remainder split (sim/simulation.hpp), so that a share vector means the
+  // The one largest-remainder split (common/apportion.hpp), so that a share vector means the
   // same counts here and in a scenario's route shares.
   std::vector<int> counts = counts_from_shares(shares, total);
   if (min_count > 0 && static_cast<long>(min_count) * n <= total) {
@@ -229,8 +213,8 @@ double travel_time_spread(const std::vector<int>& counts, const std::vector<doub
 }
 
 std::uint64_t replication_seed(std::uint64_t base_seed, int iteration, int replication, bool common_random_numbers) {
-  std::uint64_t s = splitmix64(base_seed ^ splitmix64(0xA5516E0000000000ull + static_cast<std::uint64_t>(replication)));
-  if (!common_random_numbers) s = splitmix64(s ^ (static_cast<std::uint64_t>(iteration) << 32));
+  std::uint64_t s = mix64(base_seed ^ mix64(0xA5516E0000000000ull + static_cast<std::uint64_t>(replication)));
+  if (!common_random_numbers) s = mix64(s ^ (static_cast<std::uint64_t>(iteration) << 32));
   return s;
 }
 

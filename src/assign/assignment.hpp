@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario.hpp"
+#include "assign/assignment_settings.hpp"
 
 namespace pedroute {
 

@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/apportion.hpp"
 #include "sim/simulation.hpp"
 
 namespace pedroute {
@@ -27,14 +28,14 @@ RouteCosts route_costs(const RunResult& result, int group, int n_routes) {
 }
 
 RunFunction simulation_run_function(const World& world, int group, const RunOptions& base) {
-  if (group < 0 || group >= static_cast<int>(world.scenario.demand.size()))
+  if (group < 0 || group >= static_cast<int>(world.input.demand.size()))
     throw std::invalid_argument("assignment: no demand group " + std::to_string(group));
   return [&world, group, base](const std::vector<int>& counts, std::uint64_t seed) {
     RunOptions options = base;
     options.seed = seed;
-    options.route_counts.assign(world.scenario.demand.size(), {});
-    for (std::size_t g = 0; g < world.scenario.demand.size(); ++g) {
-      const DemandGroup& d = world.scenario.demand[g];
+    options.route_counts.assign(world.input.demand.size(), {});
+    for (std::size_t g = 0; g < world.input.demand.size(); ++g) {
+      const DemandGroup& d = world.input.demand[g];
       if (static_cast<int>(g) == group) {
         options.route_counts[g] = counts;
       } else if (!d.routes.empty()) {

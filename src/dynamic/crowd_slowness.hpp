@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "field/grid.hpp"
-#include "io/scenario.hpp"
+#include "dynamic/dynamic_settings.hpp"
 
 namespace pedroute {
 

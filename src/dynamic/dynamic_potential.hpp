@@ -15,8 +15,9 @@
 #include "field/distance_field.hpp"
 #include "dynamic/crowd_slowness.hpp"
 #include "field/marching_workspace.hpp"
-#include "io/scenario.hpp"
-#include "sim/agents.hpp"
+#include "dynamic/dynamic_settings.hpp"
+#include "field/grid.hpp"
+#include "model/agents_view.hpp"
 
 namespace pedroute {
 

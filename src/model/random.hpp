@@ -26,12 +26,11 @@ inline double to_unit(std::uint64_t bits) { return static_cast<double>(bits >> 1
 class SplitMix64 {
  public:
   explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
+  // splitmix64: the finaliser of the state before its Weyl increment (mix64 adds the increment itself).
   std::uint64_t next() {
+    const std::uint64_t z = mix64(state_);
     state_ += 0x9e3779b97f4a7c15ull;
-    std::uint64_t z = state_;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
+    return z;
   }
   double uniform() { return to_unit(next()); }                        // [0, 1)
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }

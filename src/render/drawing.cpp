@@ -11,7 +11,7 @@
 #include <cairo.h>
 #include <fmt/format.h>
 
-#include "io/files.hpp"
+#include "common/files.hpp"
 
 namespace pedroute::render_detail {
 

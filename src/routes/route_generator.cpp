@@ -10,7 +10,6 @@
 
 #include <fmt/format.h>
 
-#include "io/scenario.hpp"
 #include "routes/slice_graph.hpp"
 
 namespace pedroute {
@@ -317,26 +316,6 @@ RouteSet generate_routes(const Geometry& geometry, const Grid& grid, const Route
     }
   }
   return out;
-}
-
-void apply_routes(Scenario& scenario, const RouteSet& routes) {
-  auto& areas = scenario.geometry.areas;
-  for (const IntermediateArea& ia : routes.areas) {
-    if (ia.polygons.empty()) continue;
-    Area area{ia.name, AreaKind::Intermediate, ia.polygons.front()};
-    auto it = std::find_if(areas.begin(), areas.end(), [&](const Area& a) { return a.name == ia.name; });
-    if (it == areas.end()) areas.push_back(std::move(area));
-    else if (it->kind == AreaKind::Intermediate) *it = std::move(area);
-    else throw std::invalid_argument("apply_routes: area name '" + ia.name + "' is taken by a non-intermediate area");
-  }
-  for (DemandGroup& group : scenario.demand) {
-    std::vector<RouteChoice> choices;
-    for (const Route& r : routes.routes)
-      if (r.origin == group.origin && r.destination == group.destination) choices.push_back({r.areas, 0.0, r.name});
-    if (choices.empty()) continue;
-    for (RouteChoice& c : choices) c.share = 1.0 / static_cast<double>(choices.size());
-    group.routes = std::move(choices);
-  }
 }
 
 std::vector<Vec2> trace_path(Vec2 start, std::span<const TraceTarget> targets, double step_m) {

@@ -15,11 +15,10 @@
 #include <vector>
 
 #include "field/distance_field.hpp"
+#include "routes/route_settings.hpp"
 
 namespace pedroute {
 
-struct RouteGeneratorSettings;  // io/scenario.hpp: band_width_m (Δ), slice_m (δ)
-struct Scenario;
 
 // Per-cell classification for the picture (seed Fig. 5): simple bands have one downstream neighbour;
 // split cells lie on two or more branches that have not met yet; merging cells form the band just
@@ -80,11 +79,6 @@ struct RouteGeneratorOptions {
 // Throws std::invalid_argument if a named origin/destination does not exist or settings are invalid.
 RouteSet generate_routes(const Geometry& geometry, const Grid& grid, const RouteGeneratorSettings& settings,
                          const RouteGeneratorOptions& options = {});
-
-// Adds the intermediate areas (AreaKind::Intermediate, the largest polygon of each) to the scenario's
-// geometry, replacing same-named intermediate areas, and gives every demand group whose origin and
-// destination have routes those routes with equal shares. Groups without a generated route keep theirs.
-void apply_routes(Scenario& scenario, const RouteSet& routes);
 
 // The path a pedestrian walking in the direction of the shortest path takes along `route` from `start`:
 // follows −∇ of each target's field in turn, switching when the current area's cells are reached.

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "field/grid.hpp"
-#include "sim/agents.hpp"
+#include "model/agents_view.hpp"
 
 namespace pedroute {
 

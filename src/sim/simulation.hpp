@@ -7,8 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/agents.hpp"
+#include "sim/frame_sink.hpp"
 #include "sim/density.hpp"
+#include "sim/placement_error.hpp"
 #include "sim/world.hpp"
 
 namespace pedroute {
@@ -39,6 +40,9 @@ struct LineCounts {
   std::vector<LineCrossing> crossings;
 };
 
+// Counting-line crossings are kept as two bits per line in one 64-bit word per pedestrian and step.
+inline constexpr std::size_t kMaxCountingLines = 32;
+
 struct RunOptions {
   std::uint64_t seed = 1;
   int threads = 1;                     // result is bit-identical for any value
@@ -65,10 +69,9 @@ struct RunResult {
   double mean_measured_travel_time_s(int group = 0, int route = -2) const;
 };
 
+// Throws PlacementError if a group does not fit into its origin, std::invalid_argument if the
+// world's input or the options break a precondition validate() checks for scenarios.
 RunResult simulate(const World& world, const RunOptions& options);
 
-// Largest-remainder split of `total` into counts proportional to `shares` (negative shares count as 0;
-// ties go to the lower index; sum = total exactly). The assignment uses it too (shares_to_counts).
-std::vector<int> counts_from_shares(const std::vector<double>& shares, int total);
 
 }  // namespace pedroute

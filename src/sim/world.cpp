@@ -7,16 +7,16 @@
 namespace pedroute {
 
 int World::area_index(const std::string& name) const {
-  const auto& areas = scenario.geometry.areas;
+  const auto& areas = input.geometry.areas;
   for (std::size_t a = 0; a < areas.size(); ++a)
     if (areas[a].name == name) return static_cast<int>(a);
   return -1;
 }
 
-World build_world(Scenario scenario) {
+World build_world(SimulationInput input) {
   World world;
-  world.scenario = std::move(scenario);
-  const Scenario& sc = world.scenario;
+  world.input = std::move(input);
+  const SimulationInput& sc = world.input;
   world.grid = rasterise(sc.geometry, sc.grid.cell_size);
   world.walls = wall_segments(sc.geometry);
 

@@ -1,27 +1,48 @@
-// sim: pedestrians, demand, stepping and measurement. A World is everything static about a
-// scenario (grid, walls, one distance field per target area), built once and shared read-only by
-// every run and thread; simulate() is a pure function of (World, RunOptions).
+// sim: pedestrians, demand, stepping and measurement. SimulationInput is what the simulator reads
+// of a scenario; a World is that input plus everything static derived from it (grid, walls, one
+// distance field per target area), built once and shared read-only by every run and thread;
+// simulate() is a pure function of (World, RunOptions).
 #pragma once
 
+#include <string>
 #include <vector>
 
+#include "dynamic/dynamic_settings.hpp"
 #include "field/distance_field.hpp"
-#include "io/scenario.hpp"
+#include "field/grid.hpp"
+#include "geometry/geometry.hpp"
+#include "model/model_settings.hpp"
+#include "sim/demand.hpp"
+#include "sim/output_settings.hpp"
 
 namespace pedroute {
 
+// The parts of a scenario the simulator uses (the scenario module adds its source, description,
+// route-generator and assignment settings). Expected to be valid (scenario/validate.hpp).
+struct SimulationInput {
+  std::string name;
+  Geometry geometry;
+  GridSettings grid;
+  std::vector<DemandGroup> demand;
+  ModelSettings model;
+  DynamicPotentialSettings dynamic_potential;
+  OutputSettings output;
+
+  const PedestrianType* find_type(const std::string& type_name) const { return model.find_type(type_name); }
+};
+
 struct World {
-  Scenario scenario;
+  SimulationInput input;
   Grid grid;
   std::vector<Segment> walls;
-  // fields[a] is the distance field to scenario.geometry.areas[a] for every area that can be a
+  // fields[a] is the distance field to input.geometry.areas[a] for every area that can be a
   // target (destination or intermediate); empty DistanceField (size 0) for other areas.
   std::vector<DistanceField> fields;
 
   int area_index(const std::string& name) const;  // -1 if unknown
 };
 
-// Rasterises, computes walls and all target fields (with the wall penalty if the scenario asks).
-World build_world(Scenario scenario);
+// Rasterises, computes walls and all target fields (with the wall penalty if the input asks).
+World build_world(SimulationInput input);
 
 }  // namespace pedroute

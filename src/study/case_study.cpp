@@ -44,7 +44,6 @@ Scenario case_study_scenario(const CaseStudyDimensions& d) {
   group.origin = "origin";
   group.destination = "destination";
   group.count = 321;
-  group.mix = {{"M30-50", 0.5}, {"F30-50", 0.5}};
   s.demand.push_back(group);
   s.model.types = builtin_pedestrian_types(s.model.params);
   s.model.time_step_s = 0.05;

@@ -3,7 +3,7 @@
 // many seeded runs, density maps and the report. Everything a `pedroute study` prints comes from here.
 #pragma once
 
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace pedroute {
 

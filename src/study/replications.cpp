@@ -5,23 +5,15 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "common/statistics.hpp"
 #include "distributed/ranks.hpp"
 #include "study/tail_diagnostics.hpp"
 
 namespace pedroute {
 
 MeanSd mean_sd(const std::vector<double>& values) {
-  MeanSd out;
-  if (values.empty()) return out;
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  out.mean = sum / static_cast<double>(values.size());
-  if (values.size() > 1) {
-    double ss = 0.0;
-    for (double v : values) ss += (v - out.mean) * (v - out.mean);
-    out.sd = std::sqrt(ss / static_cast<double>(values.size() - 1));
-  }
-  return out;
+  const SampleStats s = sample_stats(values);
+  return {s.count > 0 ? s.mean : 0.0, s.count > 1 ? s.sd : 0.0};
 }
 
 RunSummary summarise(const RunResult& result, std::uint64_t seed) {

@@ -2,9 +2,9 @@
 
 #include <sstream>
 
-#include "io/base64.hpp"
-#include "io/files.hpp"
-#include "io/html.hpp"
+#include "common/base64.hpp"
+#include "common/files.hpp"
+#include "common/html.hpp"
 
 namespace pedroute {
 namespace {

@@ -16,14 +16,16 @@
 #include <tbb/task_arena.h>
 
 #include "assign/assignment.hpp"
-#include "assign/assignment_output.hpp"
+#include "outputs/assignment_files.hpp"
 #include "assign/simulation_costs.hpp"
+#include "common/files.hpp"
+#include "common/hash.hpp"
+#include "common/progress.hpp"
 #include "distributed/ranks.hpp"
-#include "io/files.hpp"
-#include "io/progress.hpp"
-#include "io/results.hpp"
+#include "outputs/run_results.hpp"
 #include "render/figures.hpp"
-#include "routes/route_output.hpp"
+#include "outputs/route_files.hpp"
+#include "scenario/scenario_routes.hpp"
 #include "sim/world.hpp"
 #include "study/replications.hpp"
 #include "study/report.hpp"
@@ -36,12 +38,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
 
 // Finished stages live in <partial>/cache/<stage>.json, valid only under the same key.
 class StageCache {
@@ -203,12 +199,11 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
 
   // 1. Routes (seed §2, Fig. 6), cut on the fields pedestrians walk by.
   const World world_direct = build_world(scenario);
-  RouteGeneratorSettings route_settings = scenario.routes;
-  route_settings.slice_m = std::min(route_settings.slice_m, route_settings.band_width_m);
-  const RouteSet routes = generate_scenario_routes(scenario, world_direct.grid, route_settings);
+  const GeneratedRoutes generated = with_generated_routes(scenario, scenario.routes);
+  const RouteGeneratorSettings& route_settings = generated.settings;
+  const RouteSet& routes = generated.routes;
   if (routes.routes.empty()) throw std::runtime_error("the route generator found no route for the first demand group");
-  Scenario with_routes = scenario;
-  apply_routes(with_routes, routes);
+  const Scenario& with_routes = generated.scenario;
   const World world_routes = build_world(with_routes);
   write_file_atomically(partial / "routes.json", routes_json(routes, world_direct.grid.spec.h, scenario.grid.wall_penalty));
   render_routes(partial / "routes.png", scenario, world_direct.grid, routes,
@@ -297,7 +292,7 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
     o.seed = options.seed;
     o.threads = threads;
     o.density_times_s = density_times;
-    PlaybackRecorder recorder(5.0, c.world->scenario.model.time_step_s);
+    PlaybackRecorder recorder(5.0, c.world->input.model.time_step_s);
     o.trajectories = &recorder;
     const RunResult r = simulate(*c.world, o);
     players.push_back(recorder.playback(*c.world, r, c.title));
@@ -305,7 +300,7 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
     for (const DensityMap& m : r.density_maps) {
       const std::string stem = fmt::format("density_{}_{:g}s", c.key, m.time_s);
       write_density_csv(partial / (stem + ".csv"), m);
-      render_density(partial / (stem + ".png"), c.world->scenario.geometry, m.lattice, m.density,
+      render_density(partial / (stem + ".png"), c.world->input.geometry, m.lattice, m.density,
                      fmt::format("{}: density at t = {:g} s (seed {})", c.title, m.time_s, options.seed));
       files.push_back(stem + ".png");
     }

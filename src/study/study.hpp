@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace pedroute {
 

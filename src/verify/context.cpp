@@ -1,6 +1,6 @@
 #include "verify/context.hpp"
 
-#include "io/files.hpp"
+#include "common/files.hpp"
 
 namespace pedroute::verify {
 

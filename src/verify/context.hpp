@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "scenario/scenario.hpp"
 #include "sim/simulation.hpp"
 
 namespace pedroute::verify {

@@ -24,7 +24,7 @@ DemandGroup group(std::string name, std::string origin, std::string destination,
   g.origin = std::move(origin);
   g.destination = std::move(destination);
   g.count = count;
-  g.mix = mix.empty() ? std::vector<TypeShare>{{"M30-50", 0.5}, {"F30-50", 0.5}} : std::move(mix);
+  if (!mix.empty()) g.mix = std::move(mix);  // empty: the default mix (sim/demand.hpp)
   return g;
 }
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace pedroute::verify {
 

@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "io/scenario.hpp"
-#include "sim/agents.hpp"
+#include "scenario/scenario.hpp"
+#include "sim/frame_sink.hpp"
 
 namespace pedroute::verify {
 

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "io/files.hpp"
+#include "common/files.hpp"
 #include "study/report.hpp"
 
 namespace pedroute::verify {

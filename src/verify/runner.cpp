@@ -3,7 +3,7 @@
 #include <chrono>
 #include <functional>
 
-#include "io/progress.hpp"
+#include "common/progress.hpp"
 #include "verify/report_writer.hpp"
 #include "verify/tests.hpp"
 

@@ -36,7 +36,7 @@ TestResult rimea_12_bottlenecks(const TestContext& ctx) {
   }
   r.notes.push_back(fmt::format("steady flow: corridor {:.3f} P/s, exit {:.3f} P/s", j_corridor, j_exit));
   r.checks.push_back(make_check("exit flow minus corridor flow", j_exit - j_corridor, -0.05, INFINITY, "P/s"));
-  render_paths(ctx.figure_path("rimea-12.png"), world.scenario.geometry, paths.paths(), groups, "rimea-12: paths (seed 1)");
+  render_paths(ctx.figure_path("rimea-12.png"), world.input.geometry, paths.paths(), groups, "rimea-12: paths (seed 1)");
   r.figures.push_back(TestContext::figure_ref("rimea-12.png"));
   r.verdict = verdict_of(r.checks);
   return r;

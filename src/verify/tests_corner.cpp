@@ -27,10 +27,10 @@ TestResult corner_test(const TestContext& ctx, const std::string& id, const std:
   const int seeds = ctx.seeds(2, 10);
   long crossings = 0, off = 0, checked = 0;
   int arrived = 0;
-  PathRecorder first(10, &world.scenario.geometry);
+  PathRecorder first(10, &world.input.geometry);
   std::vector<int> groups;
   for (int seed = 1; seed <= seeds; ++seed) {
-    PathRecorder local(10, &world.scenario.geometry);
+    PathRecorder local(10, &world.input.geometry);
     PathRecorder& rec = seed == 1 ? first : local;
     const RunResult run = ctx.run(world, static_cast<std::uint64_t>(seed), &rec);
     crossings += rec.wall_crossings();
@@ -43,7 +43,7 @@ TestResult corner_test(const TestContext& ctx, const std::string& id, const std:
   r.checks.push_back(make_check(fmt::format("positions off the walkable area, of {}", checked), off, 0, 0, ""));
   r.checks.push_back(make_check(fmt::format("pedestrians arrived ({} seeds x 20)", seeds), arrived, 20.0 * seeds, 20.0 * seeds, ""));
   const std::string fig = id + ".png";
-  render_paths(ctx.figure_path(fig), world.scenario.geometry, first.paths(), groups, id + ": paths (seed 1)");
+  render_paths(ctx.figure_path(fig), world.input.geometry, first.paths(), groups, id + ": paths (seed 1)");
   r.figures.push_back(TestContext::figure_ref(fig));
   r.verdict = verdict_of(r.checks);
   return r;
@@ -101,7 +101,7 @@ TestResult rimea_15_crowd_corner(const TestContext& ctx) {
   r.notes.push_back(fmt::format("evacuation time: short {:.1f} s, corner {:.1f} s, long {:.1f} s ({} seeds)", t[0], t[1], t[2], seeds));
   r.checks.push_back(make_check("corner minus short corridor", t[1] - t[0], 0.0, INFINITY, "s"));
   r.checks.push_back(make_check("long corridor minus corner", t[2] - t[1], 0.0, INFINITY, "s"));
-  render_paths(ctx.figure_path("rimea-15-corner.png"), corner.scenario.geometry, paths.paths(), groups,
+  render_paths(ctx.figure_path("rimea-15-corner.png"), corner.input.geometry, paths.paths(), groups,
                "rimea-15: paths round the corner (seed 1, every 2nd pedestrian)", 250);
   render_plot(ctx.figure_path("rimea-15-arrivals.png"), curves,
               {"rimea-15: arrivals (seed 1)", "time [s]", "pedestrians arrived", 900, 520, true});

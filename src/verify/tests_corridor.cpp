@@ -37,7 +37,7 @@ TestResult corridor_test(const TestContext& ctx, const CorridorSpec& spec) {
     r.checks.push_back(make_check(fmt::format("time for {:g} m (seed {})", spec.length, seed), t, spec.lo, spec.hi, "s"));
   }
   const std::string fig = spec.id + ".png";
-  render_paths(ctx.figure_path(fig), world.scenario.geometry, first.paths(), {},
+  render_paths(ctx.figure_path(fig), world.input.geometry, first.paths(), {},
                fmt::format("{}: path of the pedestrian (seed 1)", spec.id));
   r.figures.push_back(TestContext::figure_ref(fig));
   r.verdict = verdict_of(r.checks);

@@ -14,7 +14,7 @@ std::vector<TestResult> rimea_7_imo_7_demographics(const TestContext& ctx) {
   std::vector<std::string> scenarios;
   const World world = ctx.scenario("rimea-7-imo-7", population_hall(count, mix, "rimea-7-imo-7"), scenarios);
   const RunResult run = ctx.run(world, 1);
-  const Scenario& s = world.scenario;
+  const SimulationInput& s = world.input;
   std::vector<double> v0;
   long outside = 0;
   for (const PedestrianRecord& p : run.pedestrians) {

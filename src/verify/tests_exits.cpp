@@ -55,7 +55,7 @@ TestResult imo_4_exit_flow(const TestContext& ctx) {
     }
   }
   render_plot(ctx.figure_path("imo-4.png"), curves, {"imo-4: exit crossings", "time [s]", "pedestrians", 900, 520, true});
-  render_paths(ctx.figure_path("imo-4-paths.png"), world.scenario.geometry, paths.paths(), groups, "imo-4: paths (seed 1)");
+  render_paths(ctx.figure_path("imo-4-paths.png"), world.input.geometry, paths.paths(), groups, "imo-4: paths (seed 1)");
   r.figures = {TestContext::figure_ref("imo-4.png"), TestContext::figure_ref("imo-4-paths.png")};
   r.verdict = verdict_of(r.checks);
   return r;
@@ -127,7 +127,7 @@ std::vector<TestResult> rimea_9_imo_9_large_room(const TestContext& ctx) {
     }
   }
   render_plot(ctx.figure_path("rimea-9.png"), curves, {"rimea-9 / imo-9: arrivals (seed 1)", "time [s]", "pedestrians out", 900, 520, true});
-  render_paths(ctx.figure_path("rimea-9-paths.png"), four.scenario.geometry, paths.paths(), groups,
+  render_paths(ctx.figure_path("rimea-9-paths.png"), four.input.geometry, paths.paths(), groups,
                "rimea-9: four exits, paths of every 4th pedestrian (seed 1)", 250);
   TestResult r;
   r.id = "rimea-9";

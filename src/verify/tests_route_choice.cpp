@@ -35,7 +35,7 @@ TestResult rimea_11_route_choice(const TestContext& ctx) {
   r.notes.push_back(fmt::format("through the nearer exit {:.1f} %, through the other {:.1f} %", 100 * near, 100 * far));
   r.checks.push_back(make_check("share through the nearer exit", near, 0.5, 1.0, ""));
   r.checks.push_back(make_check("share through the other exit", far, 0.05, 1.0, ""));
-  render_paths(ctx.figure_path("rimea-11.png"), world.scenario.geometry, paths.paths(), groups, "rimea-11: paths (seed 1)");
+  render_paths(ctx.figure_path("rimea-11.png"), world.input.geometry, paths.paths(), groups, "rimea-11: paths (seed 1)");
   r.figures.push_back(TestContext::figure_ref("rimea-11.png"));
   r.verdict = verdict_of(r.checks);
   return r;

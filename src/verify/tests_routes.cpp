@@ -24,7 +24,7 @@ TestResult assigned_exits_test(const TestContext& ctx, const std::string& id, co
   r.criterion = "Guideline: everyone leaves by the assigned exit. Checked from the counting lines in front of the exits: "
                 "no pedestrian crosses the line of the exit not assigned to it, and every pedestrian arrives.";
   const World world = ctx.scenario(id, rooms_with_assigned_exits(per_room, id), r.scenarios);
-  const Scenario& s = world.scenario;
+  const SimulationInput& s = world.input;
   long wrong = 0, arrived = 0, total = 0;
   PathRecorder paths(10);
   std::vector<int> groups;

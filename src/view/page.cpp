@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/base64.hpp"
-#include "io/files.hpp"
-#include "io/html.hpp"
+#include "common/base64.hpp"
+#include "common/files.hpp"
+#include "common/html.hpp"
 #include "view/packed_positions.hpp"
 #include "view/web_assets.hpp"  // generated from src/view/web/ (cmake/viewer_assets.cmake)
 

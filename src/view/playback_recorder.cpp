@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "io/results.hpp"
+#include "outputs/run_results.hpp"
 #include "view/walkable_region.hpp"
 
 namespace pedroute {
@@ -34,7 +34,7 @@ void PlaybackRecorder::write(const AgentsView& agents) {
 }
 
 Playback PlaybackRecorder::playback(const World& world, const RunResult& result, std::string title) const {
-  const Scenario& s = world.scenario;
+  const SimulationInput& s = world.input;
   Playback out;
   out.title = std::move(title);
   out.fps = fps_;

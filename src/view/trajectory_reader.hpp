@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "view/playback.hpp"
 
 namespace pedroute {

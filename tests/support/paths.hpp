@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/agents.hpp"
+#include "sim/frame_sink.hpp"
 
 namespace pedroute::test_support {
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace pedroute::test_support {
 

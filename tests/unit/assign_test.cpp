@@ -18,8 +18,8 @@
 #include <nlohmann/json.hpp>
 
 #include "assign/assignment.hpp"
-#include "assign/assignment_output.hpp"
-#include "io/files.hpp"
+#include "outputs/assignment_files.hpp"
+#include "common/files.hpp"
 #include "render/figures.hpp"
 #include "assign_fake_network.hpp"
 

@@ -7,7 +7,7 @@
 
 #include "../support/cli.hpp"
 
-#include "io/field_io.hpp"
+#include "outputs/field_files.hpp"
 
 namespace pedroute {
 namespace {

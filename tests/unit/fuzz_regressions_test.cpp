@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "io/files.hpp"
-#include "io/scenario.hpp"
+#include "common/files.hpp"
+#include "scenario/scenario.hpp"
 
 namespace pedroute {
 namespace {

@@ -10,9 +10,10 @@
 
 #include "field/grid.hpp"
 #include "geometry/tolerance.hpp"
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "routes/route_generator.hpp"
-#include "routes/route_output.hpp"
+#include "outputs/route_files.hpp"
+#include "scenario/scenario_routes.hpp"
 #include "../support/transform.hpp"
 
 namespace pedroute {

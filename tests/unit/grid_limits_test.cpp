@@ -12,7 +12,7 @@
 #include "field/grid_size.hpp"
 #include "field/reachable_cells.hpp"
 #include "field/distance_field.hpp"
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace pedroute {
 namespace {

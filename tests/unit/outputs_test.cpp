@@ -19,10 +19,10 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "io/field_io.hpp"
-#include "io/files.hpp"
-#include "io/results.hpp"
-#include "sim/trajectory_writer.hpp"
+#include "outputs/field_files.hpp"
+#include "common/files.hpp"
+#include "outputs/run_results.hpp"
+#include "outputs/trajectory_writer.hpp"
 
 namespace pedroute {
 namespace {
@@ -374,14 +374,14 @@ TEST(TrajectoryWriter, UnwritablePathThrowsAndLeavesNothing) {
 
 World tiny_world() {
   World world;
-  world.scenario.name = "tiny, \"quoted\"";
-  world.scenario.model.types = builtin_pedestrian_types(SocialForceParams{});
+  world.input.name = "tiny, \"quoted\"";
+  world.input.model.types = builtin_pedestrian_types(SocialForceParams{});
   DemandGroup north;
   north.name = "north";
   north.routes = {RouteChoice{{"A", "exit"}, 0.5, "left"}, RouteChoice{{"exit"}, 0.5, ""}};
   DemandGroup south;
   south.name = "south";
-  world.scenario.demand = {north, south};
+  world.input.demand = {north, south};
   return world;
 }
 

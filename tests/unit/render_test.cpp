@@ -16,7 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "render/drawing.hpp"
-#include "io/files.hpp"
+#include "common/files.hpp"
 #include "render/figures.hpp"
 
 namespace pedroute {

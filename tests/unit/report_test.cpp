@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "io/base64.hpp"
+#include "common/base64.hpp"
 #include "study/report.hpp"
 
 namespace pedroute {

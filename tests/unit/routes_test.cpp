@@ -16,7 +16,8 @@
 #include "../support/cli.hpp"
 #include "../support/paths.hpp"
 
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
+#include "scenario/scenario_routes.hpp"
 #include "routes/route_generator.hpp"
 #include "study/case_study.hpp"
 

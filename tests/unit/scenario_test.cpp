@@ -16,8 +16,8 @@
 
 #include "field/distance_field.hpp"
 #include "field/grid.hpp"
-#include "io/files.hpp"
-#include "io/scenario.hpp"
+#include "common/files.hpp"
+#include "scenario/scenario.hpp"
 #include "study/case_study.hpp"
 
 namespace pedroute {

@@ -70,7 +70,7 @@ Placed run(const World& world, std::uint64_t seed, int threads) {
 // Everyone inside the origin and the walkable area, ≥ R from every wall, no two bodies overlapping
 // (exactly: centre distance ≥ R_a + R_b, no tolerance).
 void expect_valid_start(const World& world, const Placed& p, std::size_t count) {
-  const Geometry& g = world.scenario.geometry;
+  const Geometry& g = world.input.geometry;
   const Polygon& origin = g.find_area("room")->polygon;
   const std::vector<Segment> walls = wall_segments(g);
   ASSERT_EQ(p.position.size(), count);
@@ -141,7 +141,7 @@ TEST(SimDensePlacement, SeedChangesTheStart) {
   EXPECT_LT(same, 10);
 }
 
-// Above the limit: a ScenarioError at /demand/0/count naming the maximum count and density. The
+// Above the limit: a PlacementError for group 0 naming the maximum count and density. The
 // named maximum is below what equal discs of the smallest radius could reach on a hexagonal lattice
 // over the whole origin (1/(2√3 r_min²)), above the 4.5 P/m² placed above, and it can itself be placed.
 TEST(SimDensePlacement, AboveTheLimitTheErrorNamesIt) {
@@ -149,9 +149,9 @@ TEST(SimDensePlacement, AboveTheLimitTheErrorNamesIt) {
   int named = -1;
   try {
     simulate(build_world(dense_room(too_many)), RunOptions{});
-    FAIL() << "expected ScenarioError";
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(e.pointer(), "/demand/0/count");
+    FAIL() << "expected PlacementError";
+  } catch (const PlacementError& e) {
+    EXPECT_EQ(e.group(), 0);
     const std::string what = e.what();
     std::printf("%s\n", what.c_str());
     const auto at = what.find("at most ");
@@ -165,7 +165,7 @@ TEST(SimDensePlacement, AboveTheLimitTheErrorNamesIt) {
   const World at_limit = build_world(dense_room(named));
   const Placed p = run(at_limit, 1, 1);
   expect_valid_start(at_limit, p, static_cast<std::size_t>(named));
-  EXPECT_THROW(simulate(build_world(dense_room(named + 1)), RunOptions{}), ScenarioError);
+  EXPECT_THROW(simulate(build_world(dense_room(named + 1)), RunOptions{}), PlacementError);
 }
 
 // place_dense on its own: bodies of an earlier group are fixed obstacles, nobody overlaps them or

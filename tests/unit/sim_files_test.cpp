@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "scenario/scenario.hpp"
 #include "sim/simulation.hpp"
 
 namespace pedroute {
@@ -21,7 +22,7 @@ TEST_P(SimShippedScenario, EveryoneArrives) {
     EXPECT_TRUE(std::isfinite(p.arrival_s));
     EXPECT_GT(p.arrival_s, p.created_s);
   }
-  EXPECT_EQ(r.lines.size(), world.scenario.geometry.lines.size());
+  EXPECT_EQ(r.lines.size(), world.input.geometry.lines.size());
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, SimShippedScenario,

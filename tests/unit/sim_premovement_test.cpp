@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/simulation.hpp"
 #include "sim_test_scenarios.hpp"
 

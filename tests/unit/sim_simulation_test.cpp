@@ -16,14 +16,6 @@ namespace {
 using test::area;
 using test::rect;
 
-TEST(CountsFromShares, LargestRemainderSumsExactly) {
-  EXPECT_EQ(counts_from_shares({0.25, 0.25, 0.25, 0.25}, 321), (std::vector<int>{81, 80, 80, 80}));
-  EXPECT_EQ(counts_from_shares({0.97, 0.01, 0.01, 0.01}, 321), (std::vector<int>{312, 3, 3, 3}));
-  EXPECT_EQ(counts_from_shares({2.0, 1.0}, 3), (std::vector<int>{2, 1}));
-  EXPECT_EQ(counts_from_shares({1.0, 0.0}, 5), (std::vector<int>{5, 0}));
-  EXPECT_THROW(counts_from_shares({0.0, 0.0}, 5), std::invalid_argument);
-}
-
 // RiMEA test 1: one pedestrian at 1.33 m/s walks 40 m in 26–34 s.
 TEST(SimRimea, Test1CorridorTravelTime) {
   const World world = build_world(test::rimea1_corridor());
@@ -49,7 +41,7 @@ TEST(SimRimea, Test6CornerAllArriveNeverInsideWalls) {
     test::EveryStep observer([&](const AgentsView& v) {
       ++frames;
       for (std::size_t k = 0; k < v.size(); ++k)
-        if (!is_walkable(world.scenario.geometry, v.position[k])) ++off_walkable;
+        if (!is_walkable(world.input.geometry, v.position[k])) ++off_walkable;
     });
     RunOptions o;
     o.seed = seed;
@@ -73,7 +65,7 @@ TEST(SimInvariants, BottleneckNoNanConservationNoSustainedOverlap) {
   std::map<std::pair<int, int>, int> deep;  // pair → consecutive steps deeper than 0.1 m
   int worst_run = 0;
   std::set<int> arrived_so_far;
-  const double dt = world.scenario.model.time_step_s;
+  const double dt = world.input.model.time_step_s;
   std::set<int> previous;
   test::EveryStep observer([&](const AgentsView& v) {
     std::set<int> now(v.id.begin(), v.id.end());
@@ -136,7 +128,7 @@ TEST_P(SimWallsTest, AdversarialPushingCrowdNeverCrossesWalls) {
       if (const auto it = last.find(v.id[k]); it != last.end())
         for (const Segment& w : world.walls) crossings += segments_intersect(it->second, p, w);
       last[v.id[k]] = p;
-      off += !is_walkable(world.scenario.geometry, p);
+      off += !is_walkable(world.input.geometry, p);
       for (const Segment& w : world.walls) too_close += norm(closest_point(w, p) - p) < 0.05 - 1e-6;
     }
   });
@@ -180,6 +172,7 @@ TEST(SimDeterminism, ThreadsSeedsBitIdentical) {
   sc.demand[0].flow_per_hour = 7200;  // flow creation too
   sc.demand[0].flow_end_s = 10.0;
   sc.demand.push_back(test::count_group("room", "exit", 80));
+  sc.demand.back().name = "g2";  // group names are unique (validate())
   const World world = build_world(sc);
   RunOptions o1;
   o1.seed = 5;
@@ -230,7 +223,7 @@ TEST(SimDemand, PlacementIsNonOverlappingAndInsideOrigin) {
   test::EveryStep observer([&](const AgentsView& v) {
     if (v.frame != 0) return;
     EXPECT_EQ(v.size(), 150u);
-    const Polygon& origin = world.scenario.geometry.areas[0].polygon;
+    const Polygon& origin = world.input.geometry.areas[0].polygon;
     for (std::size_t a = 0; a < v.size(); ++a) {
       EXPECT_TRUE(contains(origin, v.position[a]));
       for (std::size_t b = a + 1; b < v.size(); ++b)
@@ -249,13 +242,13 @@ TEST(SimDemand, PlacementIsNonOverlappingAndInsideOrigin) {
   }
 }
 
-TEST(SimDemand, TooManyForTheOriginIsAScenarioError) {
+TEST(SimDemand, TooManyForTheOriginIsAPlacementError) {
   const World world = build_world(test::room_with_door(3.0, 3.0, 1.0, 200));  // 2.5 × 3 m², 200 people
   try {
     simulate(world, RunOptions{});
-    FAIL() << "expected ScenarioError";
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(e.pointer(), "/demand/0/count");
+    FAIL() << "expected PlacementError";
+  } catch (const PlacementError& e) {
+    EXPECT_EQ(e.group(), 0);
   }
 }
 

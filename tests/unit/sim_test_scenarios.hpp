@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario.hpp"
-#include "sim/agents.hpp"
+#include "scenario/scenario.hpp"
+#include "sim/frame_sink.hpp"
 #include "sim/line_flow.hpp"
 #include "sim/simulation.hpp"
 
@@ -43,7 +43,8 @@ inline DemandGroup count_group(std::string origin, std::string destination, int 
   // Designated initialisers (those not named keep their defaults): assigning "g" to a default-
   // constructed name trips a GCC 12 false positive (-Wrestrict in char_traits::copy) once inlined.
   DemandGroup g{.name = "g", .origin = std::move(origin), .destination = std::move(destination), .count = count,
-                .mix = std::move(mix), .routes = {}};
+                .routes = {}};
+  if (!mix.empty()) g.mix = std::move(mix);  // empty: the default mix
   return g;
 }
 

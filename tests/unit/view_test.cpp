@@ -16,9 +16,9 @@
 #include <sqlite3.h>
 
 #include "../support/cli.hpp"
-#include "io/results.hpp"
+#include "outputs/run_results.hpp"
 #include "sim/simulation.hpp"
-#include "sim/trajectory_writer.hpp"
+#include "outputs/trajectory_writer.hpp"
 #include "view/packed_positions.hpp"
 #include "view/page.hpp"
 #include "view/playback_recorder.hpp"
@@ -85,9 +85,10 @@ class ViewRun : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("pedroute_view_test_run_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    world_ = new World(build_world(load_scenario(kBottleneck)));
-    TrajectoryWriter writer(dir_ / "trajectories.sqlite", walkable_wkt(world_->scenario.geometry), 10.0,
-                            world_->scenario.model.time_step_s);
+    scenario_ = new Scenario(load_scenario(kBottleneck));
+    world_ = new World(build_world(*scenario_));
+    TrajectoryWriter writer(dir_ / "trajectories.sqlite", walkable_wkt(world_->input.geometry), 10.0,
+                            world_->input.model.time_step_s);
     RunOptions o;
     o.seed = 4;
     o.trajectories = &writer;
@@ -97,17 +98,20 @@ class ViewRun : public ::testing::Test {
   }
   static void TearDownTestSuite() {
     delete world_;
+    delete scenario_;
     fs::remove_all(dir_);
   }
   static fs::path dir_;
+  static Scenario* scenario_;
   static World* world_;
 };
 fs::path ViewRun::dir_;
+Scenario* ViewRun::scenario_ = nullptr;
 World* ViewRun::world_ = nullptr;
 
 TEST_F(ViewRun, FileAndMemoryGiveTheSamePlayback) {
-  const Playback from_file = read_run_directory(dir_, {.fps = 5.0, .scenario = &world_->scenario, .title = "x"});
-  PlaybackRecorder recorder(5.0, world_->scenario.model.time_step_s);
+  const Playback from_file = read_run_directory(dir_, {.fps = 5.0, .scenario = scenario_, .title = "x"});
+  PlaybackRecorder recorder(5.0, world_->input.model.time_step_s);
   RunOptions o;
   o.seed = 4;
   o.trajectories = &recorder;
@@ -165,7 +169,7 @@ TEST_F(ViewRun, KeptFramesHoldTheFilesRows) {
 }
 
 TEST_F(ViewRun, PageIsSelfContainedAndItsDataDecodes) {
-  Playback p = read_run_directory(dir_, {.fps = 5.0, .scenario = &world_->scenario, .title = ""});
+  Playback p = read_run_directory(dir_, {.fps = 5.0, .scenario = scenario_, .title = ""});
   p.geometry.areas[0].name = "</script><script>alert(1)</script>";
   const std::string page = player_page({p}, "a <b> & c");
   EXPECT_EQ(page.find("http://"), std::string::npos);

@@ -13,6 +13,7 @@
 
 #include "assign/assignment.hpp"
 #include "assign/simulation_costs.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
 

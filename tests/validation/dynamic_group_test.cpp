@@ -8,7 +8,7 @@
 
 #include "../support/paths.hpp"
 
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/simulation.hpp"
 
 namespace pedroute {

@@ -11,8 +11,9 @@
 
 #include "../support/paths.hpp"
 
-#include "io/scenario.hpp"
-#include "routes/route_output.hpp"
+#include "scenario/scenario.hpp"
+#include "scenario/scenario_routes.hpp"
+#include "outputs/route_files.hpp"
 #include "sim/simulation.hpp"
 
 namespace pedroute {
@@ -54,7 +55,7 @@ CaseWithRoutes case_study_setup() {
 World make_world(Scenario scenario, bool subcell) {
   World world = build_world(std::move(scenario));
   if (subcell) return world;
-  const Scenario& sc = world.scenario;
+  const SimulationInput& sc = world.input;
   const std::vector<double> speed = static_field_speed(world.grid, world.walls, sc.grid);
   for (std::size_t a = 0; a < sc.geometry.areas.size(); ++a) {
     if (sc.geometry.areas[a].kind != AreaKind::Intermediate) continue;

@@ -12,8 +12,8 @@
 #include "../support/cli.hpp"
 #include <nlohmann/json.hpp>
 
-#include "io/files.hpp"
-#include "io/scenario.hpp"
+#include "common/files.hpp"
+#include "scenario/scenario.hpp"
 
 namespace pedroute {
 namespace {

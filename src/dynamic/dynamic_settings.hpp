@@ -1,0 +1,36 @@
+// dynamic: what a scenario says about the dynamic potential (scenario "dynamic_potential" object,
+// docs/dynamic-potential.md).
+#pragma once
+
+namespace pedroute {
+
+// Which cells a pedestrian slows down in the dynamic potential (docs/dynamic-potential.md).
+enum class Occupancy {
+  Density,      // bodies smoothed over a kernel; slowness saturates at saturation_density (default)
+  BodyCentre,   // cells whose centre lies in the body disc, plus the centre's cell (earlier rule)
+  BodyOverlap,  // every cell the body disc overlaps
+};
+// Which gradient gives the dynamic walking direction.
+enum class DynamicDirection {
+  DelayAhead,  // −∇(S_fine + D), D = T − T_empty read ahead of the pedestrian (default)
+  TravelTime,  // −∇T on the coarse grid, at the pedestrian
+};
+struct DynamicPotentialSettings {
+  bool enabled = false;
+  double g = 1.5;
+  double h = 0.7;
+  double impact_percent = 100.0;  // blend of dynamic (100) and static (0) direction
+  double interval_s = 1.0;
+  double cell_size = 0.3;
+  Occupancy occupancy = Occupancy::Density;
+  double saturation_density = 2.15;  // P/m²: Fruin's walkway LOS E/F boundary (0.46 m²/P)
+  double kernel_radius = 0.7;        // m: support of the smoothing kernel (Occupancy::Density)
+  DynamicDirection direction = DynamicDirection::DelayAhead;
+  bool count_all = false;            // false: only pedestrians bound for this field's destination
+  double look_ahead_m = -1.0;        // where D's gradient is read ahead [m]; < 0: automatic (0 for
+                                     // Density, 0.25 m + 1.5 cells for the body-disc rules)
+};
+const char* occupancy_name(Occupancy o);
+const char* dynamic_direction_name(DynamicDirection d);
+
+}  // namespace pedroute

@@ -1,0 +1,14 @@
+// Kept apart from assignment_output.cpp so that the writers link without the render module.
+#include "outputs/assignment_files.hpp"
+#include "render/figures.hpp"
+
+namespace pedroute {
+
+void render_assignment_figures(const std::filesystem::path& figure7_path, const std::filesystem::path& figure8_path,
+                               const AssignmentResult& equal, const AssignmentResult& shortest,
+                               const std::vector<std::string>& route_names) {
+  render_plots(figure7_path, figure7_panels(equal, shortest, route_names), figure7_options());
+  render_plot(figure8_path, figure8_series(equal, shortest, route_names), figure8_options());
+}
+
+}  // namespace pedroute

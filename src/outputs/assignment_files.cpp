@@ -1,0 +1,163 @@
+#include "outputs/assignment_files.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "common/csv.hpp"
+#include "common/files.hpp"
+#include "render/figures.hpp"
+
+namespace pedroute {
+
+namespace {
+
+
+nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+nlohmann::json numbers(const std::vector<double>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (double x : v) a.push_back(number_or_null(x));
+  return a;
+}
+
+int route_count(const AssignmentResult& result) {
+  return result.iterations.empty() ? static_cast<int>(result.final_shares.size())
+                                   : static_cast<int>(result.iterations.front().shares.size());
+}
+
+// One curve per route over iterations, skipping iterations where the value is unknown.
+Series per_route(const AssignmentResult& result, int route, bool time, const std::string& label, bool dashed) {
+  Series s;
+  s.label = label;
+  s.dashed = dashed;
+  s.colour_index = route;
+  for (const IterationRecord& it : result.iterations) {
+    const double y = time ? it.mean_travel_time_s[route] : it.shares[route];
+    if (!std::isfinite(y)) continue;
+    s.x.push_back(it.iteration);
+    s.y.push_back(y);
+  }
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::string> default_route_names(int n_routes) {
+  std::vector<std::string> names;
+  for (int r = 0; r < n_routes; ++r) names.push_back("route " + std::to_string(r + 1));
+  return names;
+}
+
+std::string iterations_csv(const AssignmentResult& result) {
+  const int n = route_count(result);
+  std::string out = "iteration,runs,overall_mean_s,spread_s,relative_gap,mean_global_s,last_arrival_s";
+  for (int r = 1; r <= n; ++r) out += fmt::format(",share_{0},count_{0},time_{0}", r);
+  out += '\n';
+  for (const IterationRecord& it : result.iterations) {
+    out += fmt::format("{},{},{},{},{},{},{}", it.iteration, it.runs, csv_number(it.overall_mean_s),
+                       csv_number(it.spread_s), csv_number(it.relative_gap), csv_number(it.mean_global_s),
+                       csv_number(it.last_arrival_s));
+    for (int r = 0; r < n; ++r)
+      out += fmt::format(",{},{},{}", csv_number(it.shares[r]), it.counts[r], csv_number(it.mean_travel_time_s[r]));
+    out += '\n';
+  }
+  return out;
+}
+
+void write_iterations_csv(const std::filesystem::path& path, const AssignmentResult& result) {
+  write_file_atomically(path, iterations_csv(result));
+}
+
+std::string assignment_json(const AssignmentResult& result, const std::vector<std::string>& route_names) {
+  nlohmann::json j;
+  j["method"] = method_name(result.method);
+  j["init"] = result.init;
+  j["total_pedestrians"] = result.total_pedestrians;
+  j["replications"] = result.replications;
+  j["routes"] = route_names;
+  j["converged"] = result.converged;
+  j["stop_reason"] = result.stop_reason;
+  j["iterations_run"] = result.iterations.size();
+  j["runs"] = result.iterations.empty() ? 0 : result.iterations.back().runs;
+  j["final_shares"] = numbers(result.final_shares);
+  j["final_counts"] = result.final_counts;
+  nlohmann::json its = nlohmann::json::array();
+  for (const IterationRecord& it : result.iterations) {
+    its.push_back({{"iteration", it.iteration},
+                   {"runs", it.runs},
+                   {"shares", numbers(it.shares)},
+                   {"counts", it.counts},
+                   {"mean_travel_time_s", numbers(it.mean_travel_time_s)},
+                   {"arrived", it.arrived},
+                   {"overall_mean_s", number_or_null(it.overall_mean_s)},
+                   {"spread_s", number_or_null(it.spread_s)},
+                   {"relative_gap", number_or_null(it.relative_gap)},
+                   {"mean_global_s", number_or_null(it.mean_global_s)},
+                   {"last_arrival_s", number_or_null(it.last_arrival_s)}});
+  }
+  j["iterations"] = std::move(its);
+  return j.dump(2) + "\n";
+}
+
+void write_assignment_json(const std::filesystem::path& path, const AssignmentResult& result,
+                           const std::vector<std::string>& route_names) {
+  write_file_atomically(path, assignment_json(result, route_names));
+}
+
+std::vector<std::vector<Series>> figure7_panels(const AssignmentResult& equal, const AssignmentResult& shortest,
+                                                const std::vector<std::string>& route_names) {
+  std::vector<Series> overall;
+  for (const auto* res : {&equal, &shortest}) {
+    Series s;
+    s.label = res == &equal ? "all routes (eq)" : "all routes (s)";
+    s.dashed = res != &equal;
+    s.colour_index = 0;
+    for (const IterationRecord& it : res->iterations) {
+      if (!std::isfinite(it.overall_mean_s)) continue;
+      s.x.push_back(it.iteration);
+      s.y.push_back(it.overall_mean_s);
+    }
+    overall.push_back(std::move(s));
+  }
+  std::vector<Series> routes;
+  for (int r = 0; r < static_cast<int>(route_names.size()); ++r) {
+    routes.push_back(per_route(equal, r, true, route_names[r] + " (eq)", false));
+    routes.push_back(per_route(shortest, r, true, route_names[r] + " (s)", true));
+  }
+  return {std::move(overall), std::move(routes)};
+}
+
+std::vector<PlotOptions> figure7_options() {
+  PlotOptions left, right;
+  left.title = "Overall mean travel time";
+  right.title = "Mean travel time per route";
+  for (PlotOptions* o : {&left, &right}) {
+    o->x_label = "iteration";
+    o->y_label = "mean travel time [s]";
+    o->width_px = 700;
+  }
+  return {left, right};
+}
+
+std::vector<Series> figure8_series(const AssignmentResult& equal, const AssignmentResult& shortest,
+                                   const std::vector<std::string>& route_names) {
+  std::vector<Series> series;
+  for (int r = 0; r < static_cast<int>(route_names.size()); ++r) {
+    series.push_back(per_route(equal, r, false, route_names[r] + " (eq)", false));
+    series.push_back(per_route(shortest, r, false, route_names[r] + " (s)", true));
+  }
+  return series;
+}
+
+PlotOptions figure8_options() {
+  PlotOptions o;
+  o.title = "Route choice ratios";
+  o.x_label = "iteration";
+  o.y_label = "share of pedestrians";
+  o.y_from_zero = true;
+  return o;
+}
+
+}  // namespace pedroute

@@ -1,0 +1,33 @@
+// scenario: the scenario file (JSON, documented in docs/scenario-format.md). A Scenario only gathers
+// the settings each module owns — the simulator's input (sim/world.hpp: geometry, grid, demand,
+// model, dynamic potential, outputs), the route generator's and the assignment's — plus where it
+// came from. parse_scenario() reads the file format and validate() (validate.hpp) checks the content;
+// both throw ScenarioError naming file, JSON pointer and reason.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "assign/assignment_settings.hpp"
+#include "routes/route_settings.hpp"
+#include "scenario/scenario_error.hpp"
+#include "sim/world.hpp"
+
+namespace pedroute {
+
+struct Scenario : SimulationInput {
+  std::filesystem::path source;  // the file it came from ("" if built in code)
+  std::string description;
+  RouteGeneratorSettings routes;
+  AssignmentSettings assignment;
+};
+
+Scenario load_scenario(const std::filesystem::path& path);            // reads + parses + validates
+Scenario parse_scenario(const std::string& json_text, const std::string& file_label);
+std::string scenario_to_json(const Scenario& scenario);               // round-trips through parse
+
+// validate() (validate.hpp), then the world of the scenario (sim/world.hpp): declared beside the type,
+// so every scenario — from a file or built in code — is checked before it runs.
+World build_world(const Scenario& scenario);
+
+}  // namespace pedroute
