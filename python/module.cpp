@@ -21,6 +21,7 @@
 #include "scenario/scenario.hpp"
 #include "routes/route_generator.hpp"
 #include "outputs/route_files.hpp"
+#include "outputs/trajectory_writer.hpp"
 #include "scenario/scenario_routes.hpp"
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
@@ -48,7 +49,7 @@ struct TrajectoryRow {
 class FrameRecorder final : public FrameSink {
  public:
   FrameRecorder(double fps, double dt, py::object callback, long callback_every)
-      : every_(std::max(1L, std::lround(1.0 / (fps * dt)))), callback_(std::move(callback)), callback_every_(callback_every) {}
+      : every_(frame_stride(fps, dt)), callback_(std::move(callback)), callback_every_(callback_every) {}
   bool wants(long step) const override { return step >= 0 && step % every_ == 0; }
   void write(const AgentsView& a) override {
     const long frame = a.frame / every_;
@@ -190,7 +191,7 @@ py::dict simulate_py(const Scenario& scenario, std::uint64_t seed, bool dynamic_
   py::dict out;
   out["summary"] = summary;
   out["trajectories"] = traj;
-  out["fps"] = 1.0 / (std::max(1L, std::lround(1.0 / (rate * scenario.model.time_step_s))) * scenario.model.time_step_s);
+  out["fps"] = 1.0 / (static_cast<double>(frame_stride(rate, scenario.model.time_step_s)) * scenario.model.time_step_s);
   out["pedestrians"] = peds;
   return out;
 }
@@ -218,10 +219,9 @@ py::dict assign_py(const Scenario& input, const std::string& method, const std::
     if (d.count <= 0) throw ScenarioError("<scenario>", pointer + "/count", "assignment needs a count > 0");
     AssignmentSettings settings = scenario.assignment;
     if (!method.empty()) {
-      bool known = false;
-      for (AssignmentMethod m : {AssignmentMethod::Seed, AssignmentMethod::Gawron, AssignmentMethod::Msa, AssignmentMethod::Vissim})
-        if (method_name(m) == method) settings.method = m, known = true;
-      if (!known) throw std::invalid_argument("assign: unknown method '" + method + "' (seed, gawron, msa, vissim)");
+      const std::optional<AssignmentMethod> m = method_from_name(method);
+      if (!m) throw std::invalid_argument("assign: unknown method '" + method + "' (seed, gawron, msa, vissim)");
+      settings.method = *m;
     }
     if (init != "equal" && init != "shortest-97") throw std::invalid_argument("assign: init must be 'equal' or 'shortest-97'");
     settings.init = init;

@@ -173,12 +173,14 @@ struct TrajectoryWriter::Impl {
   }
 };
 
+long frame_stride(double fps, double dt_s) { return std::max(1L, std::lround(1.0 / (fps * dt_s))); }
+
 TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& sqlite_path, const std::string& walkable_wkt,
                                    double fps, double dt_s, const std::filesystem::path& csv_path) {
   if (!(fps > 0.0) || !(dt_s > 0.0))
     throw std::invalid_argument(fmt::format("trajectory writer: fps ({}) and dt ({}) must be > 0", fps, dt_s));
   auto impl = std::make_unique<Impl>(sqlite_path);
-  impl->every_n = std::max(1L, std::lround(1.0 / (fps * dt_s)));
+  impl->every_n = frame_stride(fps, dt_s);
   impl->fps = 1.0 / (static_cast<double>(impl->every_n) * dt_s);
   impl->wkt = walkable_wkt;
   // JuPedSim stores Python's (salted) hash(wkt); any stable 64-bit value linking frame_data to

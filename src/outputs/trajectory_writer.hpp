@@ -13,6 +13,10 @@
 
 namespace pedroute {
 
+// Output frames are every `frame_stride(fps, dt)` simulation steps (at least 1), so the rate actually
+// written is 1 / (stride · dt). Shared by every frame sink that mirrors the trajectory file.
+long frame_stride(double fps, double dt_s);
+
 class TrajectoryWriter final : public FrameSink {
  public:
   // fps: output frame rate; dt_s: the simulation step (frames are every round(1/(fps·dt)) steps).

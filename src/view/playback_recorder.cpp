@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "outputs/run_results.hpp"
+#include "outputs/trajectory_writer.hpp"
 #include "view/walkable_region.hpp"
 
 namespace pedroute {
@@ -14,7 +15,7 @@ namespace pedroute {
 PlaybackRecorder::PlaybackRecorder(double fps, double dt_s) {
   if (!(fps > 0.0) || !(dt_s > 0.0))
     throw std::invalid_argument(fmt::format("playback recorder: fps ({}) and dt ({}) must be > 0", fps, dt_s));
-  every_n_ = std::max(1L, std::lround(1.0 / (fps * dt_s)));
+  every_n_ = frame_stride(fps, dt_s);  // the trajectory file's frames
   fps_ = 1.0 / (static_cast<double>(every_n_) * dt_s);
 }
 
