@@ -18,6 +18,7 @@
 #include "field/distance_field.hpp"
 #include "field/grid.hpp"
 #include "geometry/geometry.hpp"
+#include "scenario/assignment_group.hpp"
 #include "scenario/scenario.hpp"
 #include "routes/route_generator.hpp"
 #include "outputs/route_files.hpp"
@@ -206,17 +207,8 @@ py::dict assign_py(const Scenario& input, const std::string& method, const std::
     py::gil_scoped_release release;
     if (std::none_of(scenario.demand.begin(), scenario.demand.end(), [](const DemandGroup& d) { return !d.routes.empty(); }))
       scenario = with_routes_py_nogil(scenario);
-    int group = -1;
-    for (int g = 0; g < static_cast<int>(scenario.demand.size()); ++g)
-      if (group_name.empty() ? !scenario.demand[g].routes.empty() : scenario.demand[g].name == group_name) {
-        group = g;
-        break;
-      }
-    if (group < 0) throw ScenarioError("<scenario>", "/demand", group_name.empty() ? "no demand group lists routes" : "no demand group named '" + group_name + "'");
-    const DemandGroup& d = scenario.demand[group];
-    const std::string pointer = "/demand/" + std::to_string(group);
-    if (d.routes.size() < 2) throw ScenarioError("<scenario>", pointer + "/routes", "need at least two routes");
-    if (d.count <= 0) throw ScenarioError("<scenario>", pointer + "/count", "assignment needs a count > 0");
+    const AssignmentGroup job = assignment_group(scenario, group_name, "<scenario>");
+    const int group = job.index;
     AssignmentSettings settings = scenario.assignment;
     if (!method.empty()) {
       const std::optional<AssignmentMethod> m = method_from_name(method);
@@ -227,9 +219,9 @@ py::dict assign_py(const Scenario& input, const std::string& method, const std::
     settings.init = init;
     if (replications > 0) settings.replications = replications;
     if (max_iterations > 0) settings.max_iterations = max_iterations;
-    for (std::size_t r = 0; r < d.routes.size(); ++r) names.push_back(d.routes[r].name.empty() ? "route " + std::to_string(r + 1) : d.routes[r].name);
+    names = job.route_names;
     const int n_routes = static_cast<int>(names.size());
-    const int total = d.count;
+    const int total = job.total;
     const World world = build_world(scenario);
     res = assign(settings, total, n_routes, initial_shares(init, n_routes), simulation_run_function(world, group, RunOptions{}),
                  seed, threads);

@@ -14,6 +14,7 @@
 #include "outputs/assignment_files.hpp"
 #include "assign/simulation_costs.hpp"
 #include "commands.hpp"
+#include "scenario/assignment_group.hpp"
 #include "rank_output.hpp"
 #include "common/progress.hpp"
 #include "scenario/scenario.hpp"
@@ -53,31 +54,16 @@ void add_assign_command(CLI::App& app) {
       fmt::print("the scenario lists no routes: generated {} (as `pedroute routes` does)\n", generated.routes.routes.size());
       scenario = std::move(generated.scenario);
     }
-    int group = -1;
-    for (int g = 0; g < static_cast<int>(scenario.demand.size()); ++g) {
-      const DemandGroup& d = scenario.demand[g];
-      if (args->group.empty() ? !d.routes.empty() : d.name == args->group) {
-        group = g;
-        break;
-      }
-    }
-    if (group < 0)
-      throw ScenarioError(args->scenario, "/demand",
-                          args->group.empty() ? "no demand group lists routes" : "no demand group named '" + args->group + "'");
-    const DemandGroup& demand = scenario.demand[group];
-    const std::string pointer = fmt::format("/demand/{}", group);
-    if (demand.routes.size() < 2) throw ScenarioError(args->scenario, pointer + "/routes", "need at least two routes");
-    if (demand.count <= 0) throw ScenarioError(args->scenario, pointer + "/count", "assignment needs a count > 0");
+    const AssignmentGroup job = assignment_group(scenario, args->group, args->scenario);
+    const int group = job.index;
 
     AssignmentSettings settings = scenario.assignment;
     if (!args->method.empty()) settings.method = *method_from_name(args->method);
     if (args->replications > 0) settings.replications = args->replications;
     if (args->max_iterations > 0) settings.max_iterations = args->max_iterations;
-    std::vector<std::string> names;
-    for (std::size_t r = 0; r < demand.routes.size(); ++r)
-      names.push_back(demand.routes[r].name.empty() ? fmt::format("route {}", r + 1) : demand.routes[r].name);
+    const std::vector<std::string>& names = job.route_names;
     const int n_routes = static_cast<int>(names.size());
-    const int total = demand.count;
+    const int total = job.total;
 
     const World world = build_world(std::move(scenario));
     const RunFunction run = simulation_run_function(world, group, RunOptions{});
