@@ -33,7 +33,7 @@ Scenario base(std::vector<Polygon> walkable, std::vector<Polygon> obstacles, std
   sc.geometry.areas = std::move(areas);
   sc.model.types = builtin_pedestrian_types(sc.model.params);
   DemandGroup g;
-  g.origin = "origin", g.destination = "destination", g.count = count;
+  g.origin = "origin", g.destinations = {"destination"}, g.count = count;
   sc.demand.push_back(g);
   return sc;
 }

@@ -74,6 +74,13 @@ void add_simulate_command(CLI::App& app) {
                result.pedestrians.size(), global.count, global.mean, result.last_arrival_s(),
                result.timed_out ? fmt::format(" (stopped at {:g} s with {} present)", result.end_time_s, result.present_at_end) : "",
                out.string());
+    const std::vector<int> exits = destination_areas(world);
+    if (exits.size() > 1)
+      for (int area : exits) {
+        const auto n = std::count_if(result.pedestrians.begin(), result.pedestrians.end(),
+                                     [&](const PedestrianRecord& p) { return p.exit == area; });
+        fmt::print("  exit {}: {} pedestrians\n", s.geometry.areas[area].name, n);
+      }
   });
 }
 

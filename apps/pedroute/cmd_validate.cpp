@@ -4,6 +4,7 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "commands.hpp"
 #include "field/grid.hpp"
@@ -46,12 +47,16 @@ void print_summary(const Scenario& s) {
              s.grid.wall_penalty ? fmt::format("within {} m", s.grid.wall_penalty_range) : std::string("off"));
   fmt::print("demand groups: {}\n", s.demand.size());
   for (const DemandGroup& d : s.demand) {
-    const std::string amount = d.flow_per_hour > 0.0 || d.flow_end_s > 0.0
-                                   ? fmt::format("{} P/h over [{}, {}) s", d.flow_per_hour, d.flow_start_s, d.flow_end_s)
-                                   : fmt::format("{} pedestrian{} at t = 0", d.count, d.count == 1 ? "" : "s");
+    std::string amount;
+    for (const FlowPeriod& f : d.flow)
+      amount += fmt::format("{}{} P/h over [{}, {}) s", amount.empty() ? "" : ", ", f.per_hour, f.start_s, f.end_s);
+    for (const Batch& b : d.timetable)
+      amount += fmt::format("{}{} at t = {} s", amount.empty() ? "" : ", ", b.count, b.time_s);
+    if (amount.empty()) amount = fmt::format("{} pedestrian{} at t = 0", d.count, d.count == 1 ? "" : "s");
+    const std::string to = d.destinations.size() == 1 ? d.destinations.front() : fmt::format("any of [{}]", fmt::join(d.destinations, ", "));
     std::string mix;
     for (const TypeShare& t : d.mix) mix += fmt::format("{}{} {}", mix.empty() ? "" : ", ", t.type, t.share);
-    fmt::print("  {}: {} -> {}, {}, mix {}, {} route(s) given\n", d.name, d.origin, d.destination, amount, mix,
+    fmt::print("  {}: {} -> {}, {}, mix {}, {} route(s) given\n", d.name, d.origin, to, amount, mix,
                d.routes.size());
   }
   fmt::print("counting lines: {}\n", s.geometry.lines.size());

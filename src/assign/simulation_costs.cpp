@@ -39,12 +39,10 @@ RunFunction simulation_run_function(const World& world, int group, const RunOpti
       if (static_cast<int>(g) == group) {
         options.route_counts[g] = counts;
       } else if (!d.routes.empty()) {
-        // Other groups keep their scenario shares (only count-based demand can be split here).
-        if (d.flow_per_hour > 0.0)
-          throw std::invalid_argument("assignment: group " + d.name + " has routes and a flow; assign one group at a time");
+        // Other groups keep their scenario shares.
         std::vector<double> shares;
         for (const RouteChoice& r : d.routes) shares.push_back(r.share);
-        options.route_counts[g] = counts_from_shares(shares, d.count);
+        options.route_counts[g] = counts_from_shares(shares, static_cast<int>(scheduled_departures(d).size()));
       }
     }
     return route_costs(simulate(world, options), group, static_cast<int>(counts.size()));

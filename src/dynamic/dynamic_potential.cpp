@@ -52,6 +52,11 @@ double occupied_slowness(Vec2 velocity, double v0, Vec2 static_gradient, const D
 DynamicPotential::DynamicPotential(const Geometry& geometry, const Polygon& destination,
                                    const DistanceField& static_field, const DynamicPotentialSettings& settings,
                                    const GridSettings& grid)
+    : DynamicPotential(geometry, std::span<const Polygon>(&destination, 1), static_field, settings, grid) {}
+
+DynamicPotential::DynamicPotential(const Geometry& geometry, std::span<const Polygon> destinations,
+                                   const DistanceField& static_field, const DynamicPotentialSettings& settings,
+                                   const GridSettings& grid)
     : grid_(rasterise(geometry, settings.cell_size > 0.0 ? settings.cell_size
                                                           : throw std::invalid_argument("dynamic potential: cell_size must be > 0"))),
       static_field_(&static_field),
@@ -60,7 +65,12 @@ DynamicPotential::DynamicPotential(const Geometry& geometry, const Polygon& dest
     throw std::invalid_argument("dynamic potential: saturation_density and kernel_radius must be > 0");
   const std::vector<Segment> walls = wall_segments(geometry);
   close_leaks(grid_, walls);
-  sources_ = cells_in(grid_, destination);
+  for (const Polygon& destination : destinations) {
+    const std::vector<int> cells = cells_in(grid_, destination);
+    sources_.insert(sources_.end(), cells.begin(), cells.end());
+  }
+  std::sort(sources_.begin(), sources_.end());  // cells_in is sorted: unchanged for one polygon
+  sources_.erase(std::unique(sources_.begin(), sources_.end()), sources_.end());
   const int n = grid_.spec.size();
   base_slowness_.assign(n, kInfinity);
   const std::vector<double> f = static_field_speed(grid_, walls, grid);  // empty: F = 1

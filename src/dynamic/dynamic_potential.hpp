@@ -36,6 +36,9 @@ class DynamicPotential {
   // static_field must outlive this object.
   DynamicPotential(const Geometry& geometry, const Polygon& destination, const DistanceField& static_field,
                    const DynamicPotentialSettings& settings, const GridSettings& grid = {});
+  // To a destination set: T is the earliest arrival at any of the polygons.
+  DynamicPotential(const Geometry& geometry, std::span<const Polygon> destinations, const DistanceField& static_field,
+                   const DynamicPotentialSettings& settings, const GridSettings& grid = {});
 
   // Recompute T from the pedestrians heading to this destination (only those entries of `agents`
   // whose destination == destination_area are used, or all with settings.count_all).

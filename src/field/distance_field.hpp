@@ -67,8 +67,13 @@ struct FieldSources {
   std::vector<double> values;
 };
 FieldSources polygon_sources(const Grid& grid, const Polygon& polygon, std::span<const double> speed = {});
+// The same for the union of several polygons (a destination set): zero inside any, the distance to
+// the nearest edge of any outside.
+FieldSources polygon_sources(const Grid& grid, std::span<const Polygon> polygons, std::span<const double> speed = {});
 
 // Distance field to an area polygon, seeded with polygon_sources (options.source_values is ignored).
 DistanceField distance_to(const Grid& grid, const Polygon& target, const FastMarchingOptions& options = {});
+// Distance field to the union of several polygons (the nearest of them).
+DistanceField distance_to(const Grid& grid, std::span<const Polygon> targets, const FastMarchingOptions& options = {});
 
 }  // namespace pedroute

@@ -13,17 +13,22 @@ std::vector<double> fast_marching(const Grid& grid, std::span<const int> sources
 }
 
 FieldSources polygon_sources(const Grid& grid, const Polygon& polygon, std::span<const double> speed) {
+  return polygon_sources(grid, std::span<const Polygon>(&polygon, 1), speed);
+}
+
+FieldSources polygon_sources(const Grid& grid, std::span<const Polygon> polygons, std::span<const double> speed) {
   const GridSpec& s = grid.spec;
   FieldSources out;
-  const std::vector<int> inner = cells_in(grid, polygon);
   std::vector<std::uint8_t> in(s.size(), 0);
-  for (int c : inner) in[c] = 1;
   std::vector<Segment> edges;
   auto add_ring = [&](const Ring& r) {
     for (std::size_t k = 0; k < r.size(); ++k) edges.push_back({r[k], r[(k + 1) % r.size()]});
   };
-  add_ring(polygon.outer);
-  for (const Ring& h : polygon.holes) add_ring(h);
+  for (const Polygon& polygon : polygons) {
+    for (int c : cells_in(grid, polygon)) in[c] = 1;
+    add_ring(polygon.outer);
+    for (const Ring& h : polygon.holes) add_ring(h);
+  }
   for (int idx = 0; idx < s.size(); ++idx) {
     if (!grid.walkable[idx]) continue;
     if (in[idx]) {
@@ -48,7 +53,11 @@ FieldSources polygon_sources(const Grid& grid, const Polygon& polygon, std::span
 
 
 DistanceField distance_to(const Grid& grid, const Polygon& target, const FastMarchingOptions& options) {
-  const FieldSources sources = polygon_sources(grid, target, options.speed);
+  return distance_to(grid, std::span<const Polygon>(&target, 1), options);
+}
+
+DistanceField distance_to(const Grid& grid, std::span<const Polygon> targets, const FastMarchingOptions& options) {
+  const FieldSources sources = polygon_sources(grid, targets, options.speed);
   FastMarchingOptions seeded = options;
   seeded.source_values = sources.values;
   return DistanceField(grid.spec, fast_marching(grid, sources.cells, seeded));

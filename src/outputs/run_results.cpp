@@ -11,6 +11,7 @@
 
 #include "common/csv.hpp"
 #include "common/files.hpp"
+#include "common/statistics.hpp"
 
 namespace pedroute {
 namespace {
@@ -78,15 +79,16 @@ void write_pedestrians_csv(const std::filesystem::path& file, const World& world
   const SimulationInput& scenario = world.input;
   std::string out =
       "id,group,group_name,type,v0,radius,route,route_index,created_s,measurement_entry_s,arrival_s,"
-      "travel_time_s,measured_travel_time_s,premovement_s\n";
+      "travel_time_s,measured_travel_time_s,premovement_s,scheduled_s,entry_delay_s,exit\n";
   auto it = std::back_inserter(out);
   for (const PedestrianRecord& p : result.pedestrians) {
-    fmt::format_to(it, "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", p.id, p.group,
+    fmt::format_to(it, "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", p.id, p.group,
                    csv_field(group_name(scenario, p.group)), csv_field(type_name(scenario, p.type)),
                    csv_number(p.v0), csv_number(p.radius), csv_field(route_name(scenario, p.group, p.route)),
                    p.route, csv_number(p.created_s), csv_number(p.measurement_entry_s), csv_number(p.arrival_s),
                    csv_number(p.arrival_s - p.created_s), csv_number(p.arrival_s - p.measurement_entry_s),
-                   csv_number(p.premovement_s));
+                   csv_number(p.premovement_s), csv_number(p.scheduled_s), csv_number(p.created_s - p.scheduled_s),
+                   p.exit >= 0 ? csv_field(scenario.geometry.areas[p.exit].name) : std::string());
   }
   write_file_atomically(file, out);
 }
@@ -124,6 +126,33 @@ void write_summary_json(const std::filesystem::path& file, const World& world, c
     }
   }
   j["routes"] = routes;
+
+  // Every destination area a group can leave by: who left there and when.
+  Json exits = Json::object();
+  for (int area : destination_areas(world)) {
+    std::vector<double> times;
+    double first = NAN, last = NAN;
+    for (const PedestrianRecord& p : result.pedestrians)
+      if (p.exit == area) {
+        times.push_back(p.arrival_s - p.created_s);
+        first = std::isnan(first) ? p.arrival_s : std::min(first, p.arrival_s);
+        last = std::isnan(last) ? p.arrival_s : std::max(last, p.arrival_s);
+      }
+    const SampleStats m = sample_stats(times);
+    exits[scenario.geometry.areas[area].name] =
+        Json{{"arrived", static_cast<int>(times.size())}, {"share", json_number(static_cast<double>(times.size()) /
+                                                                               std::max<double>(1.0, travel_time_stats(result, false).count))},
+             {"mean_travel_time_s", json_number(m.mean)}, {"first_arrival_s", json_number(first)},
+             {"last_arrival_s", json_number(last)}};
+  }
+  j["exits"] = exits;
+
+  // Pedestrians that entered later than their demand made them due (the origin was full).
+  std::vector<double> delays;
+  for (const PedestrianRecord& p : result.pedestrians) delays.push_back(p.created_s - p.scheduled_s);
+  const auto delayed = std::count_if(delays.begin(), delays.end(), [](double d) { return d > 1e-9; });
+  const SampleStats d = sample_stats(delays);
+  j["entry_delay"] = Json{{"delayed", static_cast<int>(delayed)}, {"mean_s", json_number(d.mean)}, {"max_s", json_number(d.max)}};
 
   Json lines = Json::object();
   for (const LineCounts& line : result.lines)
@@ -165,6 +194,37 @@ void write_lines_csv(const std::filesystem::path& file, const RunResult& result,
   write_file_atomically(file, out);
 }
 
+std::vector<int> destination_areas(const World& world) {
+  std::vector<int> areas;
+  for (const DemandGroup& d : world.input.demand)
+    for (const std::string& name : d.destinations)
+      if (const int a = world.area_index(name); a >= 0 && std::find(areas.begin(), areas.end(), a) == areas.end())
+        areas.push_back(a);
+  return areas;
+}
+
+void write_exits_csv(const std::filesystem::path& file, const World& world, const RunResult& result, double bin_s) {
+  if (!(bin_s > 0.0)) throw std::invalid_argument("exits.csv: bin width must be > 0");
+  const long bins = std::max(0L, static_cast<long>(std::ceil(result.end_time_s / bin_s - 1e-9)));
+  std::string out = "exit,time_s,arrived,cumulative\n";
+  auto it = std::back_inserter(out);
+  for (int area : destination_areas(world)) {
+    std::vector<double> times;
+    for (const PedestrianRecord& p : result.pedestrians)
+      if (p.exit == area) times.push_back(p.arrival_s);
+    std::sort(times.begin(), times.end());
+    const std::string name = csv_field(world.input.geometry.areas[area].name);
+    std::size_t n = 0;
+    for (long k = 0; k <= bins; ++k) {
+      const double t = static_cast<double>(k) * bin_s;
+      const std::size_t before = n;
+      while (n < times.size() && times[n] <= t + 1e-9) ++n;
+      fmt::format_to(it, "{},{},{},{}\n", name, t, n - before, n);
+    }
+  }
+  write_file_atomically(file, out);
+}
+
 void write_density_csv(const std::filesystem::path& file, const DensityMap& map) {
   const GridSpec& g = map.lattice;
   if (map.density.size() != static_cast<std::size_t>(g.size()))
@@ -185,6 +245,7 @@ void write_run_outputs(const std::filesystem::path& dir, const World& world, con
   create_output_directory(dir);
   write_pedestrians_csv(dir / "pedestrians.csv", world, result);
   write_lines_csv(dir / "lines.csv", result);
+  write_exits_csv(dir / "exits.csv", world, result);
   for (const DensityMap& map : result.density_maps) write_density_csv(dir / density_file_name(map.time_s), map);
   write_summary_json(dir / "summary.json", world, result, seed);  // last: its presence marks a complete set
 }

@@ -1,12 +1,14 @@
 // Result files of one run (documented in docs/outputs.md): pedestrians.csv (one row per pedestrian),
 // summary.json (counts and travel-time statistics, global, per route and per counting line),
-// lines.csv (cumulative counting-line crossings in 1 s bins) and density_<t>s.csv per density map.
+// lines.csv (cumulative counting-line crossings in 1 s bins), exits.csv (arrivals per destination area
+// in 1 s bins) and density_<t>s.csv per density map.
 // Statistics are computed here from the per-pedestrian records. Every file is written atomically.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "sim/simulation.hpp"
 #include "sim/travel_times.hpp"
@@ -27,6 +29,11 @@ void write_summary_json(const std::filesystem::path& file, const World& world, c
                         std::uint64_t seed);
 // Per line and bin end t = 0, bin_s, 2·bin_s, ...: crossings with time ≤ t in each direction.
 void write_lines_csv(const std::filesystem::path& file, const RunResult& result, double bin_s = 1.0);
+// The destination areas of every group, in the order the groups name them (each once).
+std::vector<int> destination_areas(const World& world);
+// Per destination area and bin end t = 0, bin_s, ...: arrivals there in (t − bin_s, t] and up to t
+// (the discharge curve of each exit).
+void write_exits_csv(const std::filesystem::path& file, const World& world, const RunResult& result, double bin_s = 1.0);
 void write_density_csv(const std::filesystem::path& file, const DensityMap& map);
 
 // All of the above into `dir` (created if needed).

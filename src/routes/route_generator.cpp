@@ -247,53 +247,86 @@ RouteSet generate_routes(const Geometry& geometry, const Grid& grid, const Route
   if (settings.band_width_m >= out.slice_m)
     out.slice_m = settings.band_width_m / std::floor(settings.band_width_m / out.slice_m + 1e-9);
 
-  std::vector<std::pair<std::string, std::string>> pairs = options.pairs;
+  std::vector<std::pair<std::string, std::vector<std::string>>> pairs = options.pairs;
   if (pairs.empty())
     for (const Area& o : geometry.areas)
       if (o.kind == AreaKind::Origin)
         for (const Area& d : geometry.areas)
-          if (d.kind == AreaKind::Destination) pairs.emplace_back(o.name, d.name);
+          if (d.kind == AreaKind::Destination) pairs.push_back({o.name, {d.name}});
 
-  // Per destination, all its origins at once (they share intermediate areas).
-  std::vector<std::string> destinations;
-  for (const auto& [o, d] : pairs) {
-    const Area* oa = geometry.find_area(o);
-    const Area* da = geometry.find_area(d);
-    if (!oa || !da) throw std::invalid_argument("route generator: no area named '" + (oa ? d : o) + "'");
-    if (std::find(destinations.begin(), destinations.end(), d) == destinations.end()) destinations.push_back(d);
+  // Per destination (set), all its origins at once (they share intermediate areas).
+  std::vector<std::vector<std::string>> destinations;
+  for (const auto& [o, set] : pairs) {
+    if (set.empty()) throw std::invalid_argument("route generator: origin '" + o + "' has no destination");
+    if (!geometry.find_area(o)) throw std::invalid_argument("route generator: no area named '" + o + "'");
+    for (const std::string& d : set)
+      if (!geometry.find_area(d)) throw std::invalid_argument("route generator: no area named '" + d + "'");
+    if (std::find(destinations.begin(), destinations.end(), set) == destinations.end()) destinations.push_back(set);
   }
   Generator generator(geometry, grid, settings.band_width_m, out.slice_m, options.min_area_depth_m, options.speed,
                       out);
   for (const Area& a : geometry.areas) generator.reserve_name(a.name);
+  FastMarchingOptions fm;
+  fm.speed = options.speed;
+  // The unrestricted field of one destination area, kept once in out.destinations.
+  auto destination_field = [&](const std::string& name) -> const DestinationField& {
+    for (const DestinationField& d : out.destinations)
+      if (d.name == name) return d;
+    DestinationField df;
+    df.name = name;
+    df.cells = cells_in(grid, geometry.find_area(name)->polygon);
+    df.field = DistanceField(grid.spec, fast_marching(grid, df.cells, fm));
+    out.destinations.push_back(std::move(df));
+    return out.destinations.back();
+  };
 
-  for (const std::string& dest : destinations) {
+  for (const std::vector<std::string>& set : destinations) {
     std::vector<Origin> origins;
     std::vector<int> ids;
     for (const auto& [o, d] : pairs)
-      if (d == dest) {
+      if (d == set) {
         ids.push_back(static_cast<int>(origins.size()));
         origins.push_back({o, cells_in(grid, geometry.find_area(o)->polygon)});
       }
-    DestinationField df;
-    df.name = dest;
-    df.cells = cells_in(grid, geometry.find_area(dest)->polygon);
-    FastMarchingOptions fm;
-    fm.speed = options.speed;
-    std::vector<double> distance = fast_marching(grid, df.cells, fm);
-    df.field = DistanceField(grid.spec, distance);
-    out.destinations.push_back(std::move(df));
-    const std::vector<int> dest_cells = out.destinations.back().cells;
-    const std::map<int, Sequences> sequences = generator.expand(distance, dest_cells, {}, dest, origins, ids, 0);
+    for (const std::string& name : set) destination_field(name);
+    // The bands are cut on the distance to the set (to the one area itself for a single destination).
+    std::vector<int> dest_cells;
+    for (const std::string& name : set) {
+      const std::vector<int>& cells = destination_field(name).cells;
+      dest_cells.insert(dest_cells.end(), cells.begin(), cells.end());
+    }
+    std::sort(dest_cells.begin(), dest_cells.end());
+    dest_cells.erase(std::unique(dest_cells.begin(), dest_cells.end()), dest_cells.end());
+    std::vector<double> distance;
+    if (set.size() == 1) {
+      const std::span<const double> v = destination_field(set.front()).field.values();
+      distance.assign(v.begin(), v.end());
+    } else {
+      distance = fast_marching(grid, dest_cells, fm);
+    }
+    const std::map<int, Sequences> sequences = generator.expand(distance, dest_cells, {}, set.front(), origins, ids, 0);
 
     for (const auto& [o, seqs] : sequences) {
       std::vector<Route> routes;
       for (const std::vector<int>& seq : seqs) {
         Route r;
         r.origin = origins[o].name;
-        r.destination = dest;
+        r.destinations = set;
+        // The exit: the set's area nearest (on average) to where the last leg starts. Branches of the
+        // set's bands lead to one area each, so this is the area the leg's field leads to.
+        const std::vector<int>& leg_start = seq.empty() ? origins[o].cells : out.areas[seq.back()].cells;
+        r.destination = set.front();
+        double best = kInfinity;
+        for (const std::string& name : set) {
+          const DistanceField& f = destination_field(name).field;
+          double sum = 0.0;
+          for (int c : leg_start) sum += std::isfinite(f.at_cell(c)) ? f.at_cell(c) : 1e30;
+          if (sum < best) best = sum, r.destination = name;
+        }
+        if (!seq.empty() && set.size() > 1) out.areas[seq.back()].downstream = r.destination;
         // Geodesic length along the sequence: to the first area's upstream edge, then each area's
         // level (the distance from its upstream edge to the next target).
-        const DistanceField& first = seq.empty() ? out.destinations.back().field : out.areas[seq.front()].field;
+        const DistanceField& first = seq.empty() ? destination_field(r.destination).field : out.areas[seq.front()].field;
         double sum = 0.0;
         int count = 0;
         for (int c : origins[o].cells)
@@ -303,7 +336,7 @@ RouteSet generate_routes(const Geometry& geometry, const Grid& grid, const Route
           r.areas.push_back(out.areas[a].name);
           r.length_m += out.areas[a].level_m;
         }
-        r.areas.push_back(dest);
+        r.areas.push_back(r.destination);
         if (std::isfinite(r.length_m)) routes.push_back(std::move(r));
       }
       std::stable_sort(routes.begin(), routes.end(), [](const Route& a, const Route& b) {

@@ -40,7 +40,8 @@ struct IntermediateArea {
 struct Route {
   std::string name;         // "route 1" .. "route n" per origin/destination pair, shortest first
   std::string origin;
-  std::string destination;
+  std::string destination;          // the destination area it ends at (areas.back())
+  std::vector<std::string> destinations;  // the destination set it was generated for ({destination} for one)
   std::vector<std::string> areas;  // intermediate areas in walking order, then the destination
   double length_m = 0.0;    // mean over origin cells of the geodesic length along the sequence
 };
@@ -65,8 +66,10 @@ struct RouteSet {
 };
 
 struct RouteGeneratorOptions {
-  // Origin/destination pairs (area names) to generate routes for; empty = every origin × destination.
-  std::vector<std::pair<std::string, std::string>> pairs;
+  // Origins and the destination (set) to generate routes for, by area name; empty = every origin ×
+  // every destination area. For a set of several areas the routes lead to the nearest of them, so
+  // where the distance bands to the set fall apart the exit becomes part of the route.
+  std::vector<std::pair<std::string, std::vector<std::string>>> pairs;
   // Intermediate areas are at least this deep along the flow (a pedestrian must be able to step on
   // one), as long as their branches stay apart that far; never shallower than Δ.
   double min_area_depth_m = 0.5;

@@ -425,27 +425,66 @@ Geometry parse_geometry(const Parser& P, const json& j, const std::string& ptr) 
 }
 
 DemandGroup parse_demand_group(const Parser& P, const json& j, const std::string& ptr, std::size_t index) {
-  P.object(j, ptr, {"name", "origin", "destination", "count", "flow", "mix", "routes", "premovement_s"},
+  P.object(j, ptr, {"name", "origin", "destination", "count", "flow", "timetable", "mix", "routes", "premovement_s"},
            {"origin", "destination"});
   DemandGroup d;
   d.name = fmt::format("group-{}", index);
   P.opt(j, ptr, "name", d.name, false);
   d.origin = P.string(j["origin"], join(ptr, "origin"));
-  d.destination = P.string(j["destination"], join(ptr, "destination"));
+  // One area name, or an array of them (a destination set).
+  const std::string dp = join(ptr, "destination");
+  if (j["destination"].is_array()) {
+    if (j["destination"].empty()) P.fail(dp, "a destination set needs at least one area");
+    for (std::size_t k = 0; k < j["destination"].size(); ++k) {
+      std::string name = P.string(j["destination"][k], join(dp, k));
+      if (std::find(d.destinations.begin(), d.destinations.end(), name) != d.destinations.end())
+        P.fail(join(dp, k), fmt::format("'{}' is listed twice", name));
+      d.destinations.push_back(std::move(name));
+    }
+  } else {
+    d.destinations.push_back(P.string(j["destination"], dp));
+  }
 
-  if (j.contains("count") == j.contains("flow"))
-    P.fail(ptr, "give exactly one of 'count' (all at t = 0) or 'flow' (a regular inflow)");
+  const int given = static_cast<int>(j.contains("count")) + static_cast<int>(j.contains("flow")) +
+                    static_cast<int>(j.contains("timetable"));
+  if (given != 1)
+    P.fail(ptr, "give exactly one of 'count' (all at t = 0), 'flow' (inflow over time) or 'timetable' (batches)");
   if (j.contains("count")) {
     d.count = P.integer(j["count"], join(ptr, "count"), kNonNegative);
-  } else {
+  } else if (j.contains("flow")) {
+    // One period {per_hour, start_s, end_s}, or an array of them (piecewise-constant rates).
     const std::string fp = join(ptr, "flow");
-    const json& f = j["flow"];
-    P.object(f, fp, {"per_hour", "start_s", "end_s"}, {"per_hour", "end_s"});
-    d.flow_per_hour = P.number(f["per_hour"], join(fp, "per_hour"), kNonNegative);
-    P.opt(f, fp, "start_s", d.flow_start_s, kNonNegative);
-    d.flow_end_s = P.number(f["end_s"], join(fp, "end_s"), kNonNegative);
-    if (d.flow_end_s < d.flow_start_s)
-      P.fail(join(fp, "end_s"), fmt::format("end_s {} is before start_s {}", d.flow_end_s, d.flow_start_s));
+    const json& fj = j["flow"];
+    const bool many = fj.is_array();
+    if (many && fj.empty()) P.fail(fp, "a flow needs at least one period");
+    for (std::size_t k = 0; k < (many ? fj.size() : 1); ++k) {
+      const json& f = many ? fj[k] : fj;
+      const std::string kp = many ? join(fp, k) : fp;
+      P.object(f, kp, {"per_hour", "start_s", "end_s"}, {"per_hour", "end_s"});
+      FlowPeriod period;
+      period.per_hour = P.number(f["per_hour"], join(kp, "per_hour"), kNonNegative);
+      P.opt(f, kp, "start_s", period.start_s, kNonNegative);
+      period.end_s = P.number(f["end_s"], join(kp, "end_s"), kNonNegative);
+      if (period.end_s < period.start_s)
+        P.fail(join(kp, "end_s"), fmt::format("end_s {} is before start_s {}", period.end_s, period.start_s));
+      for (std::size_t q = 0; q < d.flow.size(); ++q)
+        if (period.start_s < d.flow[q].end_s && d.flow[q].start_s < period.end_s)
+          P.fail(kp, fmt::format("period [{}, {}) s overlaps period {} [{}, {}) s", period.start_s, period.end_s, q,
+                                 d.flow[q].start_s, d.flow[q].end_s));
+      d.flow.push_back(period);
+    }
+  } else {
+    const std::string tp = join(ptr, "timetable");
+    P.array(j["timetable"], tp);
+    if (j["timetable"].empty()) P.fail(tp, "a timetable needs at least one batch");
+    for (std::size_t k = 0; k < j["timetable"].size(); ++k) {
+      const std::string kp = join(tp, k);
+      P.object(j["timetable"][k], kp, {"time_s", "count"}, {"time_s", "count"});
+      Batch b;
+      b.time_s = P.number(j["timetable"][k]["time_s"], join(kp, "time_s"), kNonNegative);
+      b.count = P.integer(j["timetable"][k]["count"], join(kp, "count"), kNonNegative);
+      d.timetable.push_back(b);
+    }
   }
 
   if (j.contains("premovement_s")) {
@@ -786,11 +825,22 @@ std::string scenario_to_json(const Scenario& s) {
 
   root["demand"] = json::array();
   for (const DemandGroup& d : s.demand) {
-    json g{{"name", d.name}, {"origin", d.origin}, {"destination", d.destination}};
-    if (d.flow_per_hour > 0.0 || d.flow_end_s > 0.0)
-      g["flow"] = json{{"per_hour", d.flow_per_hour}, {"start_s", d.flow_start_s}, {"end_s", d.flow_end_s}};
-    else
+    json g{{"name", d.name}, {"origin", d.origin}};
+    g["destination"] = d.destinations.size() == 1 ? json(d.destinations.front()) : json(d.destinations);
+    auto period_json = [](const FlowPeriod& f) {
+      return json{{"per_hour", f.per_hour}, {"start_s", f.start_s}, {"end_s", f.end_s}};
+    };
+    if (d.flow.size() == 1) {
+      g["flow"] = period_json(d.flow.front());
+    } else if (!d.flow.empty()) {
+      g["flow"] = json::array();
+      for (const FlowPeriod& f : d.flow) g["flow"].push_back(period_json(f));
+    } else if (!d.timetable.empty()) {
+      g["timetable"] = json::array();
+      for (const Batch& b : d.timetable) g["timetable"].push_back(json{{"time_s", b.time_s}, {"count", b.count}});
+    } else {
       g["count"] = d.count;
+    }
     if (d.premovement_max_s > 0.0) g["premovement_s"] = json{{"min", d.premovement_min_s}, {"max", d.premovement_max_s}};
     g["mix"] = json::array();
     for (const TypeShare& t : d.mix) g["mix"].push_back(json{{"type", t.type}, {"share", t.share}});

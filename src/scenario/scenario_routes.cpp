@@ -14,8 +14,8 @@ RouteSet generate_scenario_routes(const Scenario& scenario, const Grid& grid, co
   const std::vector<double> speed =
       geodesic ? std::vector<double>{} : static_field_speed(grid, wall_segments(scenario.geometry), scenario.grid);
   options.speed = speed;
-  std::set<std::pair<std::string, std::string>> pairs;
-  for (const DemandGroup& g : scenario.demand) pairs.insert({g.origin, g.destination});
+  std::set<std::pair<std::string, std::vector<std::string>>> pairs;
+  for (const DemandGroup& g : scenario.demand) pairs.insert({g.origin, g.destinations});
   options.pairs.assign(pairs.begin(), pairs.end());  // none: every origin × destination
   return generate_routes(scenario.geometry, grid, settings, options);
 }
@@ -33,7 +33,7 @@ void apply_routes(Scenario& scenario, const RouteSet& routes) {
   for (DemandGroup& group : scenario.demand) {
     std::vector<RouteChoice> choices;
     for (const Route& r : routes.routes)
-      if (r.origin == group.origin && r.destination == group.destination) choices.push_back({r.areas, 0.0, r.name});
+      if (r.origin == group.origin && r.destinations == group.destinations) choices.push_back({r.areas, 0.0, r.name});
     if (choices.empty()) continue;
     for (RouteChoice& c : choices) c.share = 1.0 / static_cast<double>(choices.size());
     group.routes = std::move(choices);

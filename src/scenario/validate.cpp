@@ -38,7 +38,13 @@ void check_demand_group(const std::string& file, const Scenario& s, std::size_t 
   const DemandGroup& d = s.demand[i];
   const std::string ptr = fmt::format("/demand/{}", i);
   check_area(file, s.geometry, d.origin, AreaKind::Origin, ptr + "/origin");
-  check_area(file, s.geometry, d.destination, AreaKind::Destination, ptr + "/destination");
+  if (d.destinations.empty()) fail(file, ptr + "/destination", "needs at least one destination area");
+  const bool one = d.destinations.size() == 1;
+  for (std::size_t k = 0; k < d.destinations.size(); ++k)
+    check_area(file, s.geometry, d.destinations[k], AreaKind::Destination,
+               one ? ptr + "/destination" : fmt::format("{}/destination/{}", ptr, k));
+  const int given = static_cast<int>(d.count > 0) + static_cast<int>(!d.flow.empty()) + static_cast<int>(!d.timetable.empty());
+  if (given > 1) fail(file, ptr, "give only one of count, flow and timetable");
   if (d.mix.empty()) fail(file, ptr + "/mix", "the mix needs at least one pedestrian type");
   const std::vector<PedestrianType> types = s.model.resolved_types();
   std::vector<std::string> type_names;
@@ -62,9 +68,10 @@ void check_demand_group(const std::string& file, const Scenario& s, std::size_t 
     for (std::size_t k = 0; k < route.areas.size(); ++k) {
       const std::string kp = fmt::format("{}/{}", ap, k);
       const bool last = k + 1 == route.areas.size();
-      if (last && route.areas[k] != d.destination)
-        fail(file, kp, fmt::format("a route must end at the group's destination '{}', not '{}'", d.destination,
-                                   route.areas[k]));
+      if (last && std::find(d.destinations.begin(), d.destinations.end(), route.areas[k]) == d.destinations.end())
+        fail(file, kp, one ? fmt::format("a route must end at the group's destination '{}', not '{}'", d.destinations.front(), route.areas[k])
+                           : fmt::format("a route must end at one of the group's destinations {}, not '{}'",
+                                         quoted_list(d.destinations), route.areas[k]));
       check_area(file, s.geometry, route.areas[k], last ? AreaKind::Destination : AreaKind::Intermediate, kp);
     }
     if (!(route.share >= 0.0)) fail(file, fmt::format("{}/routes/{}/share", ptr, r), "must be ≥ 0");
@@ -85,42 +92,53 @@ void validate_reachability(const Scenario& scenario, const std::string& file_lab
 
   // One reachability mask per target area, shared by all legs that end there. Only finiteness of the
   // distance matters, so a flood fill stands in for Fast Marching (same cells, reachable_cells.hpp).
-  std::map<std::string, std::vector<std::uint8_t>> maps;
-  auto reachable_from = [&](const std::string& name) -> const std::vector<std::uint8_t>& {
-    auto it = maps.find(name);
+  // A stop is one area or, for a group without routes, its whole destination set.
+  std::map<std::vector<std::string>, std::vector<std::uint8_t>> maps;
+  auto reachable_from = [&](const std::vector<std::string>& names) -> const std::vector<std::uint8_t>& {
+    auto it = maps.find(names);
     if (it != maps.end()) return it->second;
-    return maps.emplace(name, reachable_cells(grid, cells_in(grid, g.find_area(name)->polygon))).first->second;
+    std::vector<int> sources;
+    for (const std::string& name : names) {
+      const std::vector<int> cells = cells_in(grid, g.find_area(name)->polygon);
+      sources.insert(sources.end(), cells.begin(), cells.end());
+    }
+    std::sort(sources.begin(), sources.end());
+    sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
+    return maps.emplace(names, reachable_cells(grid, sources)).first->second;
   };
 
   for (std::size_t i = 0; i < scenario.demand.size(); ++i) {
     const DemandGroup& d = scenario.demand[i];
     // Each route is a chain of legs origin → areas[0] → ... → destination; without routes the
     // chain is origin → destination. pointers[k] is where stop k was named in the file.
-    std::vector<std::vector<std::string>> chains, chain_ptrs;
+    std::vector<std::vector<std::vector<std::string>>> chains;
+    std::vector<std::vector<std::string>> chain_ptrs;
     if (d.routes.empty()) {
-      chains.push_back({d.origin, d.destination});
+      chains.push_back({{d.origin}, d.destinations});
       chain_ptrs.push_back({"", fmt::format("/demand/{}/destination", i)});
     }
     for (std::size_t r = 0; r < d.routes.size(); ++r) {
-      chains.push_back({d.origin});
+      chains.push_back({{d.origin}});
       chain_ptrs.push_back({""});
       for (std::size_t k = 0; k < d.routes[r].areas.size(); ++k) {
-        chains.back().push_back(d.routes[r].areas[k]);
+        chains.back().push_back({d.routes[r].areas[k]});
         chain_ptrs.back().push_back(fmt::format("/demand/{}/routes/{}/areas/{}", i, r, k));
       }
     }
     for (std::size_t c = 0; c < chains.size(); ++c) {
       for (std::size_t k = 1; k < chains[c].size(); ++k) {
-        const std::string& from = chains[c][k - 1];
-        const std::string& to = chains[c][k];
+        const std::string& from = chains[c][k - 1].front();
+        const std::vector<std::string>& to = chains[c][k];
         const std::vector<std::uint8_t>& reached = reachable_from(to);
         for (int cell : cells_in(grid, g.find_area(from)->polygon)) {
           if (reached[cell]) continue;
           const Vec2 p = grid.spec.centre(cell);
           fail(file_label, chain_ptrs[c][k],
-                              fmt::format("area '{}' cannot be reached from area '{}' (e.g. from ({:.2f}, {:.2f})) "
+                              fmt::format("{} cannot be reached from area '{}' (e.g. from ({:.2f}, {:.2f})) "
                                           "on the {} m grid",
-                                          to, from, p.x, p.y, grid.spec.h));
+                                          to.size() == 1 ? fmt::format("area '{}'", to.front())
+                                                         : fmt::format("none of the areas {}", quoted_list(to)),
+                                          from, p.x, p.y, grid.spec.h));
         }
       }
     }

@@ -119,6 +119,12 @@ class Run {
     if (p.x < b.min.x || p.x > b.max.x || p.y < b.min.y || p.y > b.max.y) return false;
     return contains(world_.input.geometry.areas[area].polygon, p);
   }
+  // The first area of target t (an area or a destination set, world.hpp) that contains p; -1 if none.
+  int entered_area(int target, Vec2 p) const {
+    for (int area : world_.target_areas[target])
+      if (inside_area(area, p)) return area;
+    return -1;
+  }
   struct Attributes {
     int type = 0;
     double v0 = 0.0, radius = 0.0;
@@ -217,11 +223,13 @@ Run::Run(const World& world, const RunOptions& options)
 void Run::resolve_demand() {
   if (!options_.route_counts.empty() && options_.route_counts.size() != sc_.demand.size())
     throw std::invalid_argument("simulate: route_counts must have one entry per demand group");
+  if (!options_.route_of.empty() && options_.route_of.size() != sc_.demand.size())
+    throw std::invalid_argument("simulate: route_of must have one entry per demand group");
   for (std::size_t g = 0; g < sc_.demand.size(); ++g) {
     const DemandGroup& d = sc_.demand[g];
     ResolvedGroup r;
     r.origin = world_.area_index(d.origin);
-    r.destination = world_.area_index(d.destination);
+    r.destination = world_.destination_target(d.destinations);
     if (r.origin < 0 || r.destination < 0 || world_.fields[r.destination].spec().size() == 0)
       throw std::invalid_argument(fmt::format("simulate: group {} has an unknown origin or destination", g));
     for (std::size_t k = 0; k < d.routes.size(); ++k) {
@@ -232,7 +240,9 @@ void Run::resolve_demand() {
           throw std::invalid_argument(fmt::format("simulate: group {} route {} names an unknown area", g, k));
         seq.push_back(a);
       }
-      if (seq.empty() || seq.back() != r.destination) seq.push_back(r.destination);
+      // A route ends at the destination or, for a destination set, at one of its areas (its exit).
+      const std::vector<int>& ends = world_.target_areas[r.destination];
+      if (seq.empty() || std::find(ends.begin(), ends.end(), seq.back()) == ends.end()) seq.push_back(r.destination);
       r.routes.push_back(std::move(seq));
     }
     if (r.routes.empty()) r.routes.push_back({r.destination});
@@ -248,20 +258,21 @@ void Run::resolve_demand() {
       r.cumulative_share.push_back(cum);
     }
     if (!(cum > 0.0)) throw std::invalid_argument(fmt::format("simulate: group {} has no type share", g));
-    // Creation times.
-    if (d.count > 0) {
-      r.times.assign(d.count, 0.0);
-    } else if (d.flow_per_hour > 0.0 && d.flow_end_s > d.flow_start_s) {
-      r.flow = true;
-      const double interval = 3600.0 / d.flow_per_hour;
-      for (long k = 0;; ++k) {
-        const double t = d.flow_start_s + k * interval;
-        if (t >= d.flow_end_s - 1e-9) break;
-        r.times.push_back(t);
-      }
-    }
+    r.times = scheduled_departures(d);
+    r.flow = d.over_time();
     const int total = static_cast<int>(r.times.size());
-    // Routes: given counts or the group's shares (largest remainder), then a seeded shuffle.
+    // Routes: given per pedestrian, or given counts or the group's shares (largest remainder), then
+    // a seeded shuffle.
+    if (g < options_.route_of.size() && !options_.route_of[g].empty()) {
+      r.route_of = options_.route_of[g];
+      if (static_cast<int>(r.route_of.size()) != total ||
+          std::any_of(r.route_of.begin(), r.route_of.end(),
+                      [&](int k) { return k < 0 || k >= static_cast<int>(r.routes.size()); }))
+        throw std::invalid_argument(fmt::format("simulate: route_of of group {}: need {} route indices below {}", g,
+                                                total, r.routes.size()));
+      groups_.push_back(std::move(r));
+      continue;
+    }
     std::vector<int> counts;
     if (!options_.route_counts.empty()) {
       counts = options_.route_counts[g];
@@ -324,6 +335,7 @@ void Run::add_pedestrian(int g, int k, const Attributes& at, Vec2 p, double time
   rec.route = sc_.demand[g].routes.empty() ? -1 : r.route_of[k];
   rec.v0 = at.v0;
   rec.radius = at.radius;
+  rec.scheduled_s = r.times[k];
   rec.created_s = time;
   // Pre-movement from its own counter-based stream (seed, id), so that groups without one draw
   // exactly what they drew before it existed.
@@ -430,12 +442,17 @@ void Run::advance_targets(double t_next) {
     for (int a = range.begin(); a < range.end(); ++a) {
       const Vec2 q = pos_next_[a];
       const std::vector<int>& plan = *plan_[agents_.id[a]];
-      while (inside_area(agents_.target[a], q)) {
+      for (;;) {
         if (agents_.leg[a] + 1 >= static_cast<int>(plan.size())) {
+          // The last leg: entering any area of the destination (set) is the arrival.
+          const int exit = entered_area(agents_.destination[a], q);
+          if (exit < 0) break;
           arrived_[a] = 1;
           records_[agents_.id[a]].arrival_s = t_next;
+          records_[agents_.id[a]].exit = exit;
           break;
         }
+        if (entered_area(agents_.target[a], q) < 0) break;
         agents_.target[a] = plan[++agents_.leg[a]];
       }
     }
@@ -527,9 +544,13 @@ bool Run::create_due_pedestrians() {
   if (!pending_.empty()) {
     placement_.clear();
     for (std::size_t a = 0; a < agents_.size(); ++a) placement_.add(agents_.position[a], agents_.radius[a]);
+    // In creation order; once one of a group finds no room this step, the rest of the group waits
+    // without trying (a full origin, e.g. a train's batch, would otherwise cost every step
+    // kMaxFlowTries draws per waiting pedestrian).
+    std::vector<char> full(groups_.size(), 0);
     std::size_t kept = 0;
     for (const Pending& pd : pending_)
-      if (!try_place(pd.group, pd.k, time_, kMaxFlowTries)) pending_[kept++] = pd;
+      if (full[pd.group] || !try_place(pd.group, pd.k, time_, kMaxFlowTries)) pending_[kept++] = pd, full[pd.group] = 1;
     pending_.resize(kept);
     if (!pending_.empty()) all_created = false;
   }
@@ -567,12 +588,14 @@ RunResult Run::run() {
   next_flow_.assign(groups_.size(), 0);
   // Dynamic potential: one per destination, recomputed every interval_s from the current state.
   if (options_.dynamic_potential || sc_.dynamic_potential.enabled) {
-    dynamic_.resize(sc_.geometry.areas.size());
+    dynamic_.resize(world_.fields.size());
     for (const ResolvedGroup& g : groups_)
-      if (!dynamic_[g.destination])
-        dynamic_[g.destination] = std::make_unique<DynamicPotential>(
-            sc_.geometry, sc_.geometry.areas[g.destination].polygon, world_.fields[g.destination],
-            sc_.dynamic_potential, sc_.grid);
+      if (!dynamic_[g.destination]) {
+        std::vector<Polygon> polygons;
+        for (int area : world_.target_areas[g.destination]) polygons.push_back(sc_.geometry.areas[area].polygon);
+        dynamic_[g.destination] = std::make_unique<DynamicPotential>(sc_.geometry, polygons, world_.fields[g.destination],
+                                                                     sc_.dynamic_potential, sc_.grid);
+      }
     dynamic_interval_steps_ = std::max(1L, std::lround(sc_.dynamic_potential.interval_s / dt));
   }
   RunResult result;

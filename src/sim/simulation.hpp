@@ -21,10 +21,12 @@ struct PedestrianRecord {
   int route = -1;         // index into the group's routes, -1 = straight to destination
   double v0 = 0.0;
   double radius = 0.0;
-  double created_s = 0.0;
+  double scheduled_s = 0.0;  // when its demand made it due (timetable, flow; 0 for count groups)
+  double created_s = 0.0;    // when it was placed: later than scheduled_s while the origin was full
   double premovement_s = 0.0;        // stands until created_s + premovement_s, then walks
   double measurement_entry_s = NAN;  // first step on any measurement area (NaN: never)
   double arrival_s = NAN;            // arrival at the destination (NaN: not arrived)
+  int exit = -1;                     // the destination area it entered (index into geometry.areas)
 };
 
 struct LineCrossing {
@@ -49,6 +51,10 @@ struct RunOptions {
   // Per demand group, pedestrians per route (must sum to the group's count). Empty: from the
   // scenario's route shares, realised deterministically (largest remainder) from shares and seed.
   std::vector<std::vector<int>> route_counts;
+  // Per demand group, the route of each of its pedestrians in creation order (the order of
+  // scheduled_departures); overrides route_counts for a group whose entry is not empty, e.g. for
+  // shares per departure-time slice.
+  std::vector<std::vector<int>> route_of;
   bool dynamic_potential = false;      // also on if scenario.dynamic_potential.enabled
   std::vector<double> density_times_s; // density maps averaged over [t − avg, t] for each t
   FrameSink* trajectories = nullptr;   // optional, e.g. a TrajectoryWriter

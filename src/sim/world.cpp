@@ -13,6 +13,21 @@ int World::area_index(const std::string& name) const {
   return -1;
 }
 
+int World::destination_target(const std::vector<std::string>& destinations) const {
+  std::vector<int> areas;
+  for (const std::string& name : destinations) {
+    const int a = area_index(name);
+    if (a < 0) return -1;
+    areas.push_back(a);
+  }
+  std::sort(areas.begin(), areas.end());
+  areas.erase(std::unique(areas.begin(), areas.end()), areas.end());
+  if (areas.size() == 1) return areas.front();
+  for (std::size_t t = input.geometry.areas.size(); t < target_areas.size(); ++t)
+    if (target_areas[t] == areas) return static_cast<int>(t);
+  return -1;
+}
+
 World build_world(SimulationInput input) {
   World world;
   world.input = std::move(input);
@@ -27,8 +42,16 @@ World build_world(SimulationInput input) {
     const AreaKind k = sc.geometry.areas[a].kind;
     is_target[a] = (k == AreaKind::Destination || k == AreaKind::Intermediate);
   }
+  for (std::size_t a = 0; a < n; ++a) world.target_areas.push_back({static_cast<int>(a)});
   for (const DemandGroup& g : sc.demand) {
-    if (const int d = world.area_index(g.destination); d >= 0) is_target[d] = 1;
+    std::vector<int> set;
+    for (const std::string& name : g.destinations)
+      if (const int d = world.area_index(name); d >= 0) is_target[d] = 1, set.push_back(d);
+    std::sort(set.begin(), set.end());
+    set.erase(std::unique(set.begin(), set.end()), set.end());
+    if (set.size() > 1 && std::find(world.target_areas.begin() + static_cast<std::ptrdiff_t>(n), world.target_areas.end(), set) ==
+                              world.target_areas.end())
+      world.target_areas.push_back(std::move(set));
     for (const RouteChoice& r : g.routes)
       for (const std::string& name : r.areas)
         if (const int d = world.area_index(name); d >= 0) is_target[d] = 1;
@@ -37,10 +60,16 @@ World build_world(SimulationInput input) {
   const std::vector<double> speed = static_field_speed(world.grid, world.walls, sc.grid);
   FastMarchingOptions options;
   options.speed = speed;
-  world.fields.resize(n);
+  world.fields.resize(world.target_areas.size());
   // One independent Fast Marching per target: deterministic whatever the scheduling.
-  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t a) {
-    if (is_target[a]) world.fields[a] = distance_to(world.grid, sc.geometry.areas[a].polygon, options);
+  tbb::parallel_for(std::size_t{0}, world.target_areas.size(), [&](std::size_t t) {
+    if (t < n) {
+      if (is_target[t]) world.fields[t] = distance_to(world.grid, sc.geometry.areas[t].polygon, options);
+      return;
+    }
+    std::vector<Polygon> polygons;
+    for (int a : world.target_areas[t]) polygons.push_back(sc.geometry.areas[a].polygon);
+    world.fields[t] = distance_to(world.grid, polygons, options);
   });
   return world;
 }

@@ -31,15 +31,23 @@ struct SimulationInput {
   const PedestrianType* find_type(const std::string& type_name) const { return model.find_type(type_name); }
 };
 
+// A target is what a pedestrian walks to: an area (target index = area index) or a destination set
+// of several areas (target index ≥ number of areas), reached when any of them is entered.
 struct World {
   SimulationInput input;
   Grid grid;
   std::vector<Segment> walls;
-  // fields[a] is the distance field to input.geometry.areas[a] for every area that can be a
-  // target (destination or intermediate); empty DistanceField (size 0) for other areas.
+  // fields[t] is the distance field to target t: for t < areas, to input.geometry.areas[t] for
+  // every area that can be a target (empty DistanceField, size 0, for other areas); beyond, to the
+  // union of a destination set's areas (the nearest of them).
   std::vector<DistanceField> fields;
+  // target_areas[t]: the areas of target t ({t} for an area).
+  std::vector<std::vector<int>> target_areas;
 
   int area_index(const std::string& name) const;  // -1 if unknown
+  // The target of a group's destinations: the area itself for one, its set's target for several;
+  // -1 if unknown.
+  int destination_target(const std::vector<std::string>& destinations) const;
 };
 
 // Rasterises, computes walls and all target fields (with the wall penalty if the input asks).

@@ -42,7 +42,7 @@ Scenario case_study_scenario(const CaseStudyDimensions& d) {
   DemandGroup group;
   group.name = "evacuees";
   group.origin = "origin";
-  group.destination = "destination";
+  group.destinations = {"destination"};
   group.count = 321;
   s.demand.push_back(group);
   s.model.types = builtin_pedestrian_types(s.model.params);

@@ -22,7 +22,7 @@ DemandGroup group(std::string name, std::string origin, std::string destination,
   DemandGroup g;
   g.name = std::move(name);
   g.origin = std::move(origin);
-  g.destination = std::move(destination);
+  g.destinations = {std::move(destination)};
   g.count = count;
   if (!mix.empty()) g.mix = std::move(mix);  // empty: the default mix (sim/demand.hpp)
   return g;

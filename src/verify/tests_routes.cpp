@@ -33,7 +33,7 @@ TestResult assigned_exits_test(const TestContext& ctx, const std::string& id, co
     for (const LineCounts& line : run.lines)
       for (const LineCrossing& c : line.crossings) {
         const int g = run.pedestrians[static_cast<std::size_t>(c.pedestrian)].group;
-        if (s.demand[static_cast<std::size_t>(g)].destination != "exit-" + line.name) ++wrong;
+        if (s.demand[static_cast<std::size_t>(g)].destinations != std::vector<std::string>{"exit-" + line.name}) ++wrong;
       }
     for (const PedestrianRecord& p : run.pedestrians) arrived += std::isfinite(p.arrival_s) ? 1 : 0;
     total += static_cast<long>(run.pedestrians.size());

@@ -12,6 +12,8 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+
+#include "sim/demand.hpp"
 #include <nlohmann/json.hpp>
 
 #include "field/distance_field.hpp"
@@ -190,7 +192,7 @@ TEST(Scenario, DocumentedExampleIsValid) {
   EXPECT_EQ(s.demand.size(), 2u);
   ASSERT_EQ(s.demand[0].routes.size(), 2u);
   EXPECT_EQ(s.demand[0].routes[0].areas, (std::vector<std::string>{"north", "east"}));
-  EXPECT_EQ(s.demand[1].flow_per_hour, 600.0);
+  EXPECT_EQ(s.demand[1].flow.at(0).per_hour, 600.0);
   EXPECT_EQ(s.assignment.method, AssignmentMethod::Gawron);
   // 300 m² hall − 4 m² pillar − 8 × 0.3 m of wall = 293.6 m² of walkable ground (obstacles as WKT and
   // as a closed ring both count).
@@ -313,8 +315,11 @@ TEST(Scenario, RoundTripsThroughJson) {
     ASSERT_EQ(r.demand.size(), s.demand.size());
     for (std::size_t i = 0; i < s.demand.size(); ++i) {
       EXPECT_EQ(r.demand[i].count, s.demand[i].count);
-      EXPECT_EQ(r.demand[i].flow_per_hour, s.demand[i].flow_per_hour);
-      EXPECT_EQ(r.demand[i].flow_end_s, s.demand[i].flow_end_s);
+      EXPECT_EQ(r.demand[i].flow.size(), s.demand[i].flow.size());
+      for (std::size_t k = 0; k < s.demand[i].flow.size(); ++k) {
+        EXPECT_EQ(r.demand[i].flow[k].end_s, s.demand[i].flow[k].end_s);
+        EXPECT_EQ(r.demand[i].flow[k].per_hour, s.demand[i].flow[k].per_hour);
+      }
       EXPECT_EQ(r.demand[i].routes.size(), s.demand[i].routes.size());
       EXPECT_EQ(r.demand[i].mix.size(), s.demand[i].mix.size());
     }
@@ -594,6 +599,63 @@ TEST(ValidateCommand, MissingFileExitsTwo) {
   const CliResult r = run_validate("/nonexistent/pedroute/scenario.json");
   EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(contains_text(r.err, "/nonexistent/pedroute/scenario.json")) << r.err;
+}
+
+}  // namespace
+}  // namespace pedroute
+
+namespace pedroute {
+namespace {
+
+// Issue #13: destination sets, flow periods and timetables in the file format.
+json two_exits() {
+  json j = base();
+  j["geometry"]["areas"].push_back({{"name", "d2"}, {"kind", "destination"}, {"polygon", rect(0, 3.5, 2, 4)}});
+  j["geometry"]["areas"][0]["polygon"] = rect(0, 0, 2, 3);
+  j["demand"][0]["destination"] = {"d", "d2"};
+  return j;
+}
+
+TEST(ScenarioDemandOverTime, SetsPeriodsAndTimetablesParseAndRoundTrip) {
+  json j = two_exits();
+  j["demand"][0].erase("count");
+  j["demand"][0]["flow"] = json::parse(R"([{"per_hour": 600, "end_s": 60}, {"per_hour": 1200, "start_s": 60, "end_s": 90}])");
+  j["demand"].push_back(json::parse(R"({"name": "train", "origin": "o", "destination": "d",
+                                        "timetable": [{"time_s": 120, "count": 40}, {"time_s": 300, "count": 25}]})"));
+  const Scenario s = parse_scenario(j.dump(), kFile);
+  EXPECT_EQ(s.demand[0].destinations, (std::vector<std::string>{"d", "d2"}));
+  ASSERT_EQ(s.demand[0].flow.size(), 2u);
+  EXPECT_EQ(s.demand[0].flow[1].start_s, 60.0);
+  EXPECT_EQ(scheduled_departures(s.demand[0]).size(), 10u + 10u);
+  ASSERT_EQ(s.demand[1].timetable.size(), 2u);
+  EXPECT_EQ(s.demand[1].timetable[1].count, 25);
+  const Scenario r = parse_scenario(scenario_to_json(s), kFile);
+  EXPECT_EQ(r.demand[0].destinations, s.demand[0].destinations);
+  EXPECT_EQ(r.demand[0].flow.size(), 2u);
+  EXPECT_EQ(scheduled_departures(r.demand[1]), scheduled_departures(s.demand[1]));
+}
+
+TEST(ScenarioDemandOverTime, ErrorsNameThePointer) {
+  json j = two_exits();
+  j["demand"][0]["destination"] = {"d", "i"};
+  EXPECT_TRUE(contains_text(rejected(j, "/demand/0/destination/1"), "intermediate"));
+  j["demand"][0]["destination"] = {"d", "d"};
+  EXPECT_TRUE(contains_text(rejected(j, "/demand/0/destination/1"), "twice"));
+  j["demand"][0]["destination"] = json::array();
+  rejected(j, "/demand/0/destination");
+  j = two_exits();
+  j["demand"][0]["routes"] = {{{"areas", {"i", "m"}}, {"share", 1}}};  // must end at one of the set
+  EXPECT_TRUE(contains_text(rejected(j, "/demand/0/routes/0/areas/1"), "one of the group's destinations"));
+  j = base();
+  j["demand"][0]["timetable"] = {{{"time_s", 5}, {"count", 3}}};  // count and timetable
+  EXPECT_TRUE(contains_text(rejected(j, "/demand/0"), "exactly one"));
+  j["demand"][0].erase("count");
+  j["demand"][0]["timetable"][0]["count"] = -1;
+  rejected(j, "/demand/0/timetable/0/count");
+  j = base();
+  j["demand"][0].erase("count");
+  j["demand"][0]["flow"] = json::parse(R"([{"per_hour": 600, "end_s": 60}, {"per_hour": 60, "start_s": 30, "end_s": 90}])");
+  EXPECT_TRUE(contains_text(rejected(j, "/demand/0/flow/1"), "overlaps"));
 }
 
 }  // namespace

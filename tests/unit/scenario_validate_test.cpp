@@ -25,7 +25,7 @@ TEST(ScenarioValidate, CodeBuiltScenariosAreChecked) {
   const Scenario good = test::rimea1_corridor();
   EXPECT_NO_THROW(validate(good));
   Scenario s = good;
-  s.demand[0].destination = "nowhere";
+  s.demand[0].destinations = {"nowhere"};
   EXPECT_EQ(pointer_of(s), "/demand/0/destination");
   s = good;
   s.demand[0].mix = {{"M30-50", 1.0}, {"runner", 1.0}};

@@ -169,8 +169,7 @@ bool same_result(const RunResult& a, const RunResult& b) {
 TEST(SimDeterminism, ThreadsSeedsBitIdentical) {
   Scenario sc = test::room_with_door(8.0, 6.0, 1.0, 80);
   sc.demand[0].count = 0;
-  sc.demand[0].flow_per_hour = 7200;  // flow creation too
-  sc.demand[0].flow_end_s = 10.0;
+  sc.demand[0].flow = {{.start_s = 0.0, .end_s = 10.0, .per_hour = 7200}};  // flow creation too
   sc.demand.push_back(test::count_group("room", "exit", 80));
   sc.demand.back().name = "g2";  // group names are unique (validate())
   const World world = build_world(sc);
@@ -255,9 +254,7 @@ TEST(SimDemand, TooManyForTheOriginIsAPlacementError) {
 TEST(SimDemand, FlowCreatesAtRegularIntervals) {
   Scenario sc = test::rimea1_corridor();
   sc.demand[0].count = 0;
-  sc.demand[0].flow_per_hour = 1800;  // one every 2 s
-  sc.demand[0].flow_start_s = 1.0;
-  sc.demand[0].flow_end_s = 11.0;
+  sc.demand[0].flow = {{.start_s = 1.0, .end_s = 11.0, .per_hour = 1800}};  // one every 2 s
   const RunResult r = simulate(build_world(sc), RunOptions{});
   ASSERT_EQ(r.pedestrians.size(), 5u);
   for (int k = 0; k < 5; ++k) EXPECT_NEAR(r.pedestrians[k].created_s, 1.0 + 2.0 * k, 1e-9);

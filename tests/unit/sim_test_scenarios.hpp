@@ -42,7 +42,8 @@ inline void add_fixed_speed_type(Scenario& sc, const std::string& name, double v
 inline DemandGroup count_group(std::string origin, std::string destination, int count, std::vector<TypeShare> mix = {}) {
   // Designated initialisers (those not named keep their defaults): assigning "g" to a default-
   // constructed name trips a GCC 12 false positive (-Wrestrict in char_traits::copy) once inlined.
-  DemandGroup g{.name = "g", .origin = std::move(origin), .destination = std::move(destination), .count = count,
+  DemandGroup g{.name = "g", .origin = std::move(origin), .destinations = {std::move(destination)}, .count = count,
+                .flow = {}, .timetable = {}, .mix = {{"M30-50", 0.5}, {"F30-50", 0.5}},
                 .routes = {}};
   if (!mix.empty()) g.mix = std::move(mix);  // empty: the default mix
   return g;

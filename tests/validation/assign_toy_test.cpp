@@ -40,7 +40,7 @@ Scenario two_corridors(int pedestrians) {
   DemandGroup g;
   g.name = "crowd";
   g.origin = "start";
-  g.destination = "end";
+  g.destinations = {"end"};
   g.count = pedestrians;
   g.routes = {{{"via A", "end"}, 0.5, "route 1"}, {{"via B", "end"}, 0.5, "route 2"}};
   sc.demand = {g};

@@ -52,9 +52,9 @@ Scenario group_in_a_hall() {
   sc.model.types = {walker, standing};
   sc.model.max_time_s = 40.0;
   DemandGroup w;  // first, so the walker is pedestrian 0
-  w.name = "walker", w.origin = "start", w.destination = "exit", w.count = 1, w.mix = {{"walker", 1.0}};
+  w.name = "walker", w.origin = "start", w.destinations = {"exit"}, w.count = 1, w.mix = {{"walker", 1.0}};
   DemandGroup g;
-  g.name = "group", g.origin = "group", g.destination = "exit", g.count = 18, g.mix = {{"standing", 1.0}};
+  g.name = "group", g.origin = "group", g.destinations = {"exit"}, g.count = 18, g.mix = {{"standing", 1.0}};
   sc.demand = {w, g};
   return sc;
 }
