@@ -394,6 +394,7 @@ PedestrianRecord record(int id, int group, int route, double created, double ent
   p.v0 = 1.25 + 0.01 * id;
   p.radius = 0.22;
   p.created_s = created;
+  p.scheduled_s = created;  // entered when due
   p.measurement_entry_s = entry;
   p.arrival_s = arrival;
   return p;
@@ -431,13 +432,14 @@ TEST(RunOutputs, PedestriansCsvHasOneRowPerPedestrianWithEmptyCellsForNaN) {
   const RunResult result = tiny_result();
   write_run_outputs(dir.path(), world, result, 42);
   EXPECT_EQ(files_in(dir.path()),
-            (std::vector<std::string>{"density_10s.csv", "lines.csv", "pedestrians.csv", "summary.json"}));
+            (std::vector<std::string>{"density_10s.csv", "exits.csv", "lines.csv", "pedestrians.csv", "summary.json"}));
 
   const auto rows = read_csv(dir.path() / "pedestrians.csv");
   ASSERT_EQ(rows.size(), 1 + result.pedestrians.size());
   const std::vector<std::string> header = {"id", "group", "group_name", "type", "v0", "radius", "route", "route_index",
                                            "created_s", "measurement_entry_s", "arrival_s", "travel_time_s",
-                                           "measured_travel_time_s", "premovement_s"};
+                                           "measured_travel_time_s", "premovement_s", "scheduled_s", "entry_delay_s",
+                                           "exit"};
   EXPECT_EQ(rows[0], header);
   std::map<std::string, int> column;
   for (std::size_t c = 0; c < header.size(); ++c) column[header[c]] = static_cast<int>(c);
@@ -632,6 +634,44 @@ TEST(FieldIo, TruncatedValuesAreRejected) {
   write_file_atomically(dir.path() / "field.bin", bin.substr(0, bin.size() - 1));
   EXPECT_THROW(read_field(dir.path()), std::runtime_error);
   EXPECT_THROW(read_field(dir.path() / "missing"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace pedroute
+
+namespace pedroute {
+namespace {
+
+// Per-exit outputs against a hand count: two exits, arrivals at 3, 4.2 (west) and 4.5 (east).
+TEST(RunOutputs, ExitsCsvAndSummaryCountEachExit) {
+  World world;
+  world.input.name = "two exits";
+  world.input.model.types = builtin_pedestrian_types(SocialForceParams{});
+  world.input.geometry.areas = {{"west", AreaKind::Destination, {}}, {"east", AreaKind::Destination, {}}};
+  DemandGroup g;
+  g.name = "g";
+  g.destinations = {"west", "east"};
+  world.input.demand = {g};
+  RunResult r;
+  r.pedestrians = {record(0, 0, -1, 0, NAN, 3.0), record(1, 0, -1, 1, NAN, 4.2), record(2, 0, -1, 0.5, NAN, 4.5),
+                   record(3, 0, -1, 2, NAN, NAN)};
+  r.pedestrians[0].exit = 0, r.pedestrians[1].exit = 0, r.pedestrians[2].exit = 1;
+  r.pedestrians[3].scheduled_s = 0.5;  // entered 1.5 s late
+  r.end_time_s = 5.0;
+  TempDir dir;
+  write_run_outputs(dir.path(), world, r, 1);
+  const auto rows = read_csv(dir.path() / "exits.csv");
+  ASSERT_EQ(rows.size(), 1u + 2u * 6u);  // header, bins t = 0..5 per exit
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"exit", "time_s", "arrived", "cumulative"}));
+  EXPECT_EQ(rows[4], (std::vector<std::string>{"west", "3", "1", "1"}));
+  EXPECT_EQ(rows[6], (std::vector<std::string>{"west", "5", "1", "2"}));
+  EXPECT_EQ(rows[12], (std::vector<std::string>{"east", "5", "1", "1"}));
+  const auto j = nlohmann::json::parse(read_file(dir.path() / "summary.json"));
+  EXPECT_EQ(j["exits"]["west"]["arrived"], 2);
+  EXPECT_DOUBLE_EQ(j["exits"]["west"]["mean_travel_time_s"].get<double>(), (3.0 + 3.2) / 2);
+  EXPECT_DOUBLE_EQ(j["exits"]["east"]["share"].get<double>(), 1.0 / 3.0);
+  EXPECT_EQ(j["entry_delay"]["delayed"], 1);
+  EXPECT_DOUBLE_EQ(j["entry_delay"]["max_s"].get<double>(), 1.5);
 }
 
 }  // namespace
