@@ -5,6 +5,8 @@ BUILD := build/release
 PEDROUTE := $(BUILD)/pedroute
 SCENARIO ?= scenarios/case-study.json
 OUT ?= out/case-study
+# The paper's case as one configuration of the general study (cases/roca2014/).
+STUDY_CONFIG ?= cases/roca2014/study.json
 
 .PHONY: setup build test test-unit run bench python clean
 setup:
@@ -21,7 +23,7 @@ test-unit: build
 	ctest --preset release -j $(JOBS) -L unit
 
 run: build
-	$(PEDROUTE) study $(SCENARIO) --out $(OUT)
+	$(PEDROUTE) study $(SCENARIO) --config $(STUDY_CONFIG) --out $(OUT)
 
 # The Python module: build/release/python/pedroute*.so (docs/python.md); `make build` builds it too.
 python: setup

@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "dynamic/dynamic_potential.hpp"
-#include "study/case_study.hpp"
+#include "roca2014/case_study.hpp"
 
 namespace pedroute {
 namespace {

@@ -10,7 +10,7 @@
 #include "rank_output.hpp"
 #include "common/files.hpp"
 #include "common/progress.hpp"
-#include "study/calibration.hpp"
+#include "roca2014/calibration.hpp"
 
 namespace pedroute::cli {
 

@@ -79,7 +79,7 @@ void add_simulate_command(CLI::App& app) {
       for (int area : exits) {
         const auto n = std::count_if(result.pedestrians.begin(), result.pedestrians.end(),
                                      [&](const PedestrianRecord& p) { return p.exit == area; });
-        fmt::print("  exit {}: {} pedestrians\n", s.geometry.areas[area].name, n);
+        fmt::print("  left by {}: {} pedestrians\n", s.geometry.areas[area].name, n);
       }
   });
 }

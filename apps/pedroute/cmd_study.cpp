@@ -45,10 +45,15 @@ void add_study_command(CLI::App& app) {
   auto options = std::make_shared<StudyOptions>();
   auto scenario = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>("out/case-study");
-  CLI::App* cmd = app.add_subcommand("study", "the paper's case study end to end (Table 1, Figs. 6-11, report)");
+  auto config_file = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand(
+      "study", "compare shortest path, equilibrium and dynamic potential on any scenario (the paper: cases/roca2014)");
   cmd->add_option("scenario", *scenario, "scenario JSON file")->required();
+  cmd->add_option("--config", *config_file,
+                  "study configuration JSON (columns, assignment starts, reference values; docs/study.md). "
+                  "Default: shortest path, equilibrium from the equal start, dynamic potential");
   cmd->add_option("--out", *out, "output directory")->capture_default_str();
-  cmd->add_option("--runs", options->runs, "seeded runs per Table 1 column")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--runs", options->runs, "seeded runs per column")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--threads", options->threads, "threads (0: all cores; results do not depend on it)");
   cmd->add_option("--seed", options->seed, "first seed")->capture_default_str();
   cmd->add_option("--replications", options->assignment_replications,
@@ -63,9 +68,10 @@ void add_study_command(CLI::App& app) {
     options->resume = single;
     options->stop = single ? &stop_requested : nullptr;
     const Scenario loaded = load_scenario(*scenario);
+    const StudyConfig config = config_file->empty() ? StudyConfig{} : load_study_config(*config_file);
     std::optional<StopOnSignals> stop_on_signals;
     if (single) stop_on_signals.emplace();
-    run_study(loaded, *options);
+    run_study(loaded, config, *options);
     fmt::print("study written to {}/ (report.html, report.md, table1.json, ...)\n", *out);
   });
 }

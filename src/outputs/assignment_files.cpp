@@ -106,15 +106,15 @@ void write_assignment_json(const std::filesystem::path& path, const AssignmentRe
   write_file_atomically(path, assignment_json(result, route_names));
 }
 
-std::vector<std::vector<Series>> figure7_panels(const AssignmentResult& equal, const AssignmentResult& shortest,
+std::vector<std::vector<Series>> figure7_panels(const std::vector<AssignmentCurve>& starts,
                                                 const std::vector<std::string>& route_names) {
   std::vector<Series> overall;
-  for (const auto* res : {&equal, &shortest}) {
+  for (std::size_t k = 0; k < starts.size(); ++k) {
     Series s;
-    s.label = res == &equal ? "all routes (eq)" : "all routes (s)";
-    s.dashed = res != &equal;
+    s.label = "all routes (" + starts[k].label + ")";
+    s.dashed = k > 0;
     s.colour_index = 0;
-    for (const IterationRecord& it : res->iterations) {
+    for (const IterationRecord& it : starts[k].result->iterations) {
       if (!std::isfinite(it.overall_mean_s)) continue;
       s.x.push_back(it.iteration);
       s.y.push_back(it.overall_mean_s);
@@ -122,11 +122,15 @@ std::vector<std::vector<Series>> figure7_panels(const AssignmentResult& equal, c
     overall.push_back(std::move(s));
   }
   std::vector<Series> routes;
-  for (int r = 0; r < static_cast<int>(route_names.size()); ++r) {
-    routes.push_back(per_route(equal, r, true, route_names[r] + " (eq)", false));
-    routes.push_back(per_route(shortest, r, true, route_names[r] + " (s)", true));
-  }
+  for (int r = 0; r < static_cast<int>(route_names.size()); ++r)
+    for (std::size_t k = 0; k < starts.size(); ++k)
+      routes.push_back(per_route(*starts[k].result, r, true, route_names[r] + " (" + starts[k].label + ")", k > 0));
   return {std::move(overall), std::move(routes)};
+}
+
+std::vector<std::vector<Series>> figure7_panels(const AssignmentResult& equal, const AssignmentResult& shortest,
+                                                const std::vector<std::string>& route_names) {
+  return figure7_panels({{&equal, "eq"}, {&shortest, "s"}}, route_names);
 }
 
 std::vector<PlotOptions> figure7_options() {
@@ -141,14 +145,17 @@ std::vector<PlotOptions> figure7_options() {
   return {left, right};
 }
 
+std::vector<Series> figure8_series(const std::vector<AssignmentCurve>& starts, const std::vector<std::string>& route_names) {
+  std::vector<Series> series;
+  for (int r = 0; r < static_cast<int>(route_names.size()); ++r)
+    for (std::size_t k = 0; k < starts.size(); ++k)
+      series.push_back(per_route(*starts[k].result, r, false, route_names[r] + " (" + starts[k].label + ")", k > 0));
+  return series;
+}
+
 std::vector<Series> figure8_series(const AssignmentResult& equal, const AssignmentResult& shortest,
                                    const std::vector<std::string>& route_names) {
-  std::vector<Series> series;
-  for (int r = 0; r < static_cast<int>(route_names.size()); ++r) {
-    series.push_back(per_route(equal, r, false, route_names[r] + " (eq)", false));
-    series.push_back(per_route(shortest, r, false, route_names[r] + " (s)", true));
-  }
-  return series;
+  return figure8_series({{&equal, "eq"}, {&shortest, "s"}}, route_names);
 }
 
 PlotOptions figure8_options() {

@@ -30,9 +30,18 @@ void write_assignment_json(const std::filesystem::path& path, const AssignmentRe
 // Fig. 7: panel 0 the overall mean travel time per iteration, panel 1 the mean per route; each
 // curve once for `equal` ("(eq)", solid) and once for `shortest` ("(s)", dashed), one colour per
 // route. Iterations where a route is unloaded have no point. Fig. 8: the route choice ratios.
+// One assignment start's iterations and its short label in the legends ("eq", "s").
+struct AssignmentCurve {
+  const AssignmentResult* result = nullptr;
+  std::string label;
+};
+// Any number of starts: the first solid, the others dashed.
+std::vector<std::vector<Series>> figure7_panels(const std::vector<AssignmentCurve>& starts,
+                                                const std::vector<std::string>& route_names);
 std::vector<std::vector<Series>> figure7_panels(const AssignmentResult& equal, const AssignmentResult& shortest,
                                                 const std::vector<std::string>& route_names);
 std::vector<PlotOptions> figure7_options();
+std::vector<Series> figure8_series(const std::vector<AssignmentCurve>& starts, const std::vector<std::string>& route_names);
 std::vector<Series> figure8_series(const AssignmentResult& equal, const AssignmentResult& shortest,
                                    const std::vector<std::string>& route_names);
 PlotOptions figure8_options();
@@ -41,5 +50,7 @@ PlotOptions figure8_options();
 void render_assignment_figures(const std::filesystem::path& figure7_path, const std::filesystem::path& figure8_path,
                                const AssignmentResult& equal, const AssignmentResult& shortest,
                                const std::vector<std::string>& route_names);
+void render_assignment_figures(const std::filesystem::path& figure7_path, const std::filesystem::path& figure8_path,
+                               const std::vector<AssignmentCurve>& starts, const std::vector<std::string>& route_names);
 
 }  // namespace pedroute

@@ -22,6 +22,9 @@ struct RunSummary {
   std::vector<int> line_totals;               // crossings per counting line (both directions)
   double speed_arrival_correlation = 0.0;     // tail_diagnostics(): Spearman ρ(v0, arrival time)
   double last_decile_speed_ratio = 0.0;       // mean v0 of the last 10 % to arrive / mean v0 of all
+  std::vector<double> group_mean_travel_time_s;  // per demand group (NaN: nobody arrived)
+  std::vector<int> exit_arrived;                 // per destination area (outputs::destination_areas order)
+  std::vector<double> exit_mean_travel_time_s;   // per destination area (NaN: nobody left there)
 };
 
 struct MeanSd {
@@ -37,9 +40,13 @@ struct ColumnResult {
   std::vector<MeanSd> line_totals;
   MeanSd speed_arrival_correlation;
   MeanSd last_decile_speed_ratio;
+  std::vector<MeanSd> group_average;  // per demand group: of the per-run mean travel time
+  std::vector<MeanSd> exit_arrived;   // per destination area
+  std::vector<MeanSd> exit_average;   // per destination area: of the per-run mean travel time there
 };
 
-RunSummary summarise(const RunResult& result, std::uint64_t seed);
+// exits: the destination areas to report, in order (outputs::destination_areas of the run's world).
+RunSummary summarise(const RunResult& result, std::uint64_t seed, const std::vector<int>& exits = {});
 // The column statistics of a set of runs (also used for runs read back from a study's cache).
 ColumnResult reduce_column(std::vector<RunSummary> runs);
 

@@ -11,8 +11,9 @@
 #include <thread>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
-#include <tbb/parallel_invoke.h>
+#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include "assign/assignment.hpp"
@@ -28,6 +29,10 @@
 #include "scenario/scenario_routes.hpp"
 #include "sim/world.hpp"
 #include "study/replications.hpp"
+#include "study/study_config.hpp"
+#include "common/apportion.hpp"
+#include "common/csv.hpp"
+#include "sim/demand.hpp"
 #include "study/report.hpp"
 #include "study/tail_diagnostics.hpp"
 #include "view/page.hpp"
@@ -69,6 +74,11 @@ class StageCache {
 
 json nan_to_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 double null_to_nan(const json& v) { return v.is_null() ? NAN : v.get<double>(); }
+json nan_list(const std::vector<double>& values) {
+  json out = json::array();
+  for (double v : values) out.push_back(nan_to_null(v));
+  return out;
+}
 
 json to_json(const AssignmentResult& r) {
   json its = json::array();
@@ -121,7 +131,9 @@ json to_json(const std::vector<RunSummary>& runs) {
                    {"mean_travel_time_s", s.mean_travel_time_s}, {"last_arrival_s", s.last_arrival_s},
                    {"mean_measured_travel_time_s", nan_to_null(s.mean_measured_travel_time_s)},
                    {"line_totals", s.line_totals}, {"speed_arrival_correlation", nan_to_null(s.speed_arrival_correlation)},
-                   {"last_decile_speed_ratio", nan_to_null(s.last_decile_speed_ratio)}});
+                   {"last_decile_speed_ratio", nan_to_null(s.last_decile_speed_ratio)},
+                   {"group_mean_travel_time_s", nan_list(s.group_mean_travel_time_s)}, {"exit_arrived", s.exit_arrived},
+                   {"exit_mean_travel_time_s", nan_list(s.exit_mean_travel_time_s)}});
   return out;
 }
 
@@ -139,6 +151,9 @@ std::vector<RunSummary> runs_from_json(const json& j) {
     s.line_totals = r.at("line_totals").get<std::vector<int>>();
     s.speed_arrival_correlation = null_to_nan(r.at("speed_arrival_correlation"));
     s.last_decile_speed_ratio = null_to_nan(r.at("last_decile_speed_ratio"));
+    for (const json& v : r.at("group_mean_travel_time_s")) s.group_mean_travel_time_s.push_back(null_to_nan(v));
+    s.exit_arrived = r.at("exit_arrived").get<std::vector<int>>();
+    for (const json& v : r.at("exit_mean_travel_time_s")) s.exit_mean_travel_time_s.push_back(null_to_nan(v));
     out.push_back(std::move(s));
   }
   return out;
@@ -183,16 +198,22 @@ std::string percent_change(double value, double reference) {
   return fmt::format("{:+.1f} %", 100.0 * (value - reference) / reference);
 }
 
+// Short label of an assignment start in the figures' legends (the seed's "(eq)" and "(s)").
+std::string start_label(const std::string& start) {
+  return start == "equal" ? "eq" : start == "shortest-97" ? "s" : start;
+}
+
 }  // namespace
 
-void run_study(const Scenario& scenario, const StudyOptions& options) {
+void run_study(const Scenario& scenario, const StudyConfig& config, const StudyOptions& options) {
   const int threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   const fs::path out = options.out;
   fs::path partial = out;
   partial += ".partial";
   create_output_directory(partial);
   const KeepOnlyCacheOnFailure keep_only_cache(partial);
-  const std::string key = fmt::format("{:016x} runs={} seed={} replications={} v2", fnv1a(scenario_to_json(scenario)),
+  const std::string key = fmt::format("{:016x} {:016x} runs={} seed={} replications={} v3",
+                                      fnv1a(scenario_to_json(scenario)), fnv1a(study_config_to_json(config)),
                                       options.runs, options.seed, options.assignment_replications);
   const StageCache cache(partial / "cache", key, options.resume);
   std::mutex progress_mutex;
@@ -202,26 +223,34 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
   const GeneratedRoutes generated = with_generated_routes(scenario, scenario.routes);
   const RouteGeneratorSettings& route_settings = generated.settings;
   const RouteSet& routes = generated.routes;
-  if (routes.routes.empty()) throw std::runtime_error("the route generator found no route for the first demand group");
   const Scenario& with_routes = generated.scenario;
+  // The group whose route choice is assigned: the first with routes.
+  int group = -1;
+  for (std::size_t g = 0; g < with_routes.demand.size() && group < 0; ++g)
+    if (!with_routes.demand[g].routes.empty()) group = static_cast<int>(g);
+  if (group < 0) throw std::runtime_error("the route generator found no route for any demand group");
   const World world_routes = build_world(with_routes);
   write_file_atomically(partial / "routes.json", routes_json(routes, world_direct.grid.spec.h, scenario.grid.wall_penalty));
   render_routes(partial / "routes.png", scenario, world_direct.grid, routes,
                 fmt::format("{}: {} routes, Δ = {:g} m", scenario.name, routes.routes.size(), route_settings.band_width_m));
   write_file_atomically(partial / "scenario-with-routes.json", scenario_to_json(with_routes));
-  const int n_routes = static_cast<int>(with_routes.demand.at(0).routes.size());
+  const int n_routes = static_cast<int>(with_routes.demand.at(group).routes.size());
   std::vector<std::string> route_names;
-  for (const RouteChoice& r : with_routes.demand.at(0).routes) route_names.push_back(r.name);
-  const int total = scenario.demand.at(0).count;
+  for (const RouteChoice& r : with_routes.demand.at(group).routes) route_names.push_back(r.name);
+  const int total = static_cast<int>(scheduled_departures(scenario.demand.at(group)).size());
 
   // 2. Assignment from both initial conditions (seed §3, Figs. 7 and 8).
   AssignmentSettings settings = scenario.assignment;
   if (options.assignment_replications > 0) settings.replications = options.assignment_replications;
   RunOptions base;
   base.threads = 1;
-  const RunFunction run = simulation_run_function(world_routes, 0, base);
-  // The two starts are independent: run them side by side (each is deterministic on its own).
-  Progress assignment_progress("assignment (eq and s)", 2L * settings.max_iterations);
+  const RunFunction run = simulation_run_function(world_routes, group, base);
+  // The starts are independent: run them side by side (each is deterministic on its own).
+  const std::vector<std::string>& starts = config.assignment_starts;
+  std::string starts_text;
+  for (const std::string& s : starts) starts_text += (starts_text.empty() ? "" : " and ") + start_label(s);
+  Progress assignment_progress("assignment (" + starts_text + ")",
+                               static_cast<long>(starts.size()) * settings.max_iterations);
   std::atomic<long> iterations_done{0};
   auto assignment = [&](const std::string& init) {
     if (auto cached = cache.get("assignment_" + init)) return assignment_from_json(*cached);
@@ -236,34 +265,48 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
     cache.put("assignment_" + init, to_json(result));
     return result;
   };
-  AssignmentResult equal, shortest;
+  std::vector<AssignmentResult> assignments(starts.size());
   if (world_ranks().size > 1) {
     // Under mpirun the ranks exchange every iteration's replications from this thread (MPI is
-    // initialised for the main thread only), so the two starts run one after the other.
-    equal = assignment("equal");
-    shortest = assignment("shortest-97");
+    // initialised for the main thread only), so the starts run one after the other.
+    for (std::size_t k = 0; k < starts.size(); ++k) assignments[k] = assignment(starts[k]);
   } else {
     tbb::task_arena(std::max(1, threads)).execute([&] {
-      tbb::parallel_invoke([&] { equal = assignment("equal"); }, [&] { shortest = assignment("shortest-97"); });
+      tbb::parallel_for(std::size_t{0}, starts.size(), [&](std::size_t k) { assignments[k] = assignment(starts[k]); });
     });
   }
   assignment_progress.finish();
-  write_iterations_csv(partial / "assignment_equal.csv", equal);
-  write_iterations_csv(partial / "assignment_shortest-97.csv", shortest);
-  write_assignment_json(partial / "assignment_equal.json", equal, route_names);
-  write_assignment_json(partial / "assignment_shortest-97.json", shortest, route_names);
-  render_assignment_figures(partial / "fig7_travel_times.png", partial / "fig8_route_choice.png", equal, shortest,
-                            route_names);
+  std::vector<AssignmentCurve> curves;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    write_iterations_csv(partial / ("assignment_" + starts[k] + ".csv"), assignments[k]);
+    write_assignment_json(partial / ("assignment_" + starts[k] + ".json"), assignments[k], route_names);
+    curves.push_back({&assignments[k], start_label(starts[k])});
+  }
+  render_assignment_figures(partial / "fig7_travel_times.png", partial / "fig8_route_choice.png", curves, route_names);
+  auto assignment_of = [&](const std::string& start) -> const AssignmentResult& {
+    return assignments[static_cast<std::size_t>(std::find(starts.begin(), starts.end(), start) - starts.begin())];
+  };
 
   // 3. Table 1: many seeded runs of each configuration.
   std::vector<Column> columns;
-  columns.push_back({"before", "before assignment (all on the shortest path)", &world_direct, {}, {}});
-  RunOptions equilibrium;
-  equilibrium.route_counts = {shares_to_counts(equal.final_shares, total)};
-  columns.push_back({"equilibrium", "equilibrium (shares from the equal start)", &world_routes, equilibrium, {}});
-  RunOptions one_shot;
-  one_shot.dynamic_potential = true;
-  columns.push_back({"one_shot", "one-shot assignment (dynamic potential)", &world_direct, one_shot, {}});
+  for (const StudyColumn& sc : config.columns) {
+    Column c{sc.key, sc.title, &world_direct, {}, {}};
+    if (sc.routing == ColumnRouting::Equilibrium) {
+      c.world = &world_routes;
+      c.options.route_counts.assign(with_routes.demand.size(), {});
+      c.options.route_counts[static_cast<std::size_t>(group)] = shares_to_counts(assignment_of(sc.start).final_shares, total);
+      // Other groups with routes keep their scenario shares.
+      for (std::size_t g = 0; g < with_routes.demand.size(); ++g) {
+        if (static_cast<int>(g) == group || with_routes.demand[g].routes.empty()) continue;
+        std::vector<double> shares;
+        for (const RouteChoice& r : with_routes.demand[g].routes) shares.push_back(r.share);
+        c.options.route_counts[g] = counts_from_shares(shares, static_cast<int>(scheduled_departures(with_routes.demand[g]).size()));
+      }
+      if (with_routes.demand.size() == 1) c.options.route_counts = {c.options.route_counts[0]};
+    }
+    if (sc.routing == ColumnRouting::DynamicPotential) c.options.dynamic_potential = true;
+    columns.push_back(std::move(c));
+  }
   for (Column& c : columns) {
     if (auto cached = cache.get("runs_" + c.key)) {
       c.result = reduce_column(runs_from_json(*cached));
@@ -282,8 +325,7 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
 
   stop_if_asked(options);
   // 4. Density maps (Figs. 9–11) from one representative seed per configuration.
-  std::vector<double> density_times = scenario.output.density_times_s;
-  if (density_times.empty()) density_times = {50.0, 125.0};
+  const std::vector<double>& density_times = scenario.output.density_times_s;
   std::vector<std::vector<std::string>> density_files;
   std::vector<std::vector<DoorDischarge>> discharge;  // per column, from the same representative run
   std::vector<Playback> players;                      // the same runs, played back side by side (view/)
@@ -327,9 +369,11 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
   }
 
   // 5. Table 1 and every number behind the report.
-  const PublishedTable1 paper;
-  const double paper_avg[3] = {paper.before_average, paper.equilibrium_average, paper.one_shot_average};
-  const double paper_last[3] = {paper.before_last, paper.equilibrium_last, paper.one_shot_last};
+  const bool has_reference = !config.reference_label.empty();
+  auto reference_of = [&](const std::string& key) {
+    const auto it = config.reference.find(key);
+    return it == config.reference.end() ? ReferenceValues{} : it->second;
+  };
   json table1 = {{"runs", options.runs}};
   for (const Column& c : columns)
     table1[c.key] = {{"average", {{"mean", c.result.average.mean}, {"sd", c.result.average.sd}}},
@@ -337,11 +381,15 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
   write_file_atomically(partial / "table1.json", table1.dump(2) + "\n");
   {
     std::ostringstream csv;
-    csv << "column,average_mean_s,average_sd_s,last_mean_s,last_sd_s,paper_average_s,paper_last_s\n";
-    for (std::size_t k = 0; k < columns.size(); ++k)
-      csv << fmt::format("{},{:.3f},{:.3f},{:.3f},{:.3f},{},{}\n", columns[k].key, columns[k].result.average.mean,
-                         columns[k].result.average.sd, columns[k].result.last.mean, columns[k].result.last.sd,
-                         paper_avg[k], paper_last[k]);
+    csv << "column,average_mean_s,average_sd_s,last_mean_s,last_sd_s";
+    if (has_reference) csv << fmt::format(",{0}_average_s,{0}_last_s", config.reference_label);
+    csv << "\n";
+    for (const Column& c : columns) {
+      csv << fmt::format("{},{:.3f},{:.3f},{:.3f},{:.3f}", c.key, c.result.average.mean, c.result.average.sd,
+                         c.result.last.mean, c.result.last.sd);
+      if (has_reference) csv << "," << csv_number(reference_of(c.key).average_s) << "," << csv_number(reference_of(c.key).last_s);
+      csv << "\n";
+    }
     write_file_atomically(partial / "table1.csv", csv.str());
     std::ostringstream runs_csv;
     runs_csv << "column,seed,created,arrived,timed_out,mean_travel_time_s,last_arrival_s,mean_measured_travel_time_s,"
@@ -359,48 +407,112 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
     write_file_atomically(partial / "runs.csv", runs_csv.str());
   }
 
+  // Per group and per exit: the columns side by side (groups.csv, exits.csv beside the report).
+  const std::vector<int> exit_areas = destination_areas(world_direct);
+  {
+    std::ostringstream groups_csv, exits_csv;
+    groups_csv << "column,group,mean_travel_time_s,sd_s\n";
+    exits_csv << "column,exit,arrived_mean,arrived_sd,mean_travel_time_s,sd_s\n";
+    for (const Column& c : columns) {
+      for (std::size_t g = 0; g < c.result.group_average.size(); ++g)
+        groups_csv << fmt::format("{},{},{},{}\n", c.key, csv_field(scenario.demand[g].name),
+                                  csv_number(c.result.group_average[g].mean), csv_number(c.result.group_average[g].sd));
+      for (std::size_t e = 0; e < c.result.exit_arrived.size(); ++e)
+        exits_csv << fmt::format("{},{},{},{},{},{}\n", c.key, csv_field(scenario.geometry.areas[exit_areas[e]].name),
+                                 csv_number(c.result.exit_arrived[e].mean), csv_number(c.result.exit_arrived[e].sd),
+                                 csv_number(c.result.exit_average[e].mean), csv_number(c.result.exit_average[e].sd));
+    }
+    write_file_atomically(partial / "groups.csv", groups_csv.str());
+    write_file_atomically(partial / "exits.csv", exits_csv.str());
+  }
+
   // 6. The report.
-  Report report("pedroute: the case study of Roca, Torres, Kretz, Lehmann & Hofsäß (2014)");
+  Report report(config.title);
   report.paragraph(fmt::format("Scenario `{}`: {}", scenario.name, scenario.description));
   report.paragraph(fmt::format(
       "{} seeded runs per configuration (seeds {}…{}), {} threads. Every number below was computed by this run of "
-      "`pedroute study`; the paper's values are quoted beside them.",
-      options.runs, options.seed, options.seed + static_cast<std::uint64_t>(options.runs) - 1, threads));
-  report.heading("Table 1: global travel times (creation → arrival)");
+      "`pedroute study`{}.",
+      options.runs, options.seed, options.seed + static_cast<std::uint64_t>(options.runs) - 1, threads,
+      has_reference ? fmt::format("; the {}'s values ({}) are quoted beside them", config.reference_label,
+                                  config.reference_source.empty() ? "reference" : config.reference_source)
+                    : std::string()));
+  report.heading("Global travel times (creation → arrival), the columns of the seed's Table 1");
   std::vector<std::vector<std::string>> rows;
   for (int which = 0; which < 2; ++which) {
-    std::vector<std::string> row{which == 0 ? "average" : "last"}, paper_row{which == 0 ? "paper: average" : "paper: last"};
+    std::vector<std::string> row{which == 0 ? "average" : "last"};
+    std::vector<std::string> ref_row{config.reference_label + (which == 0 ? ": average" : ": last")};
+    const ReferenceValues ref0 = reference_of(columns[0].key);
     for (std::size_t k = 0; k < columns.size(); ++k) {
       const MeanSd v = which == 0 ? columns[k].result.average : columns[k].result.last;
       const MeanSd base_v = which == 0 ? columns[0].result.average : columns[0].result.last;
       row.push_back(k == 0 ? seconds(v) : fmt::format("{} ({})", seconds(v), percent_change(v.mean, base_v.mean)));
-      const double p = which == 0 ? paper_avg[k] : paper_last[k];
-      const double p0 = which == 0 ? paper_avg[0] : paper_last[0];
-      paper_row.push_back(k == 0 ? fmt::format("{:.1f} s", p) : fmt::format("{:.1f} s ({})", p, percent_change(p, p0)));
+      const double p = which == 0 ? reference_of(columns[k].key).average_s : reference_of(columns[k].key).last_s;
+      const double p0 = which == 0 ? ref0.average_s : ref0.last_s;
+      ref_row.push_back(!std::isfinite(p) ? "–"
+                        : k == 0 || !std::isfinite(p0) ? fmt::format("{:.1f} s", p)
+                                                        : fmt::format("{:.1f} s ({})", p, percent_change(p, p0)));
     }
     rows.push_back(row);
-    rows.push_back(paper_row);
+    if (has_reference) rows.push_back(ref_row);
   }
-  report.table({"", "before assignment", "equilibrium", "one-shot assignment"}, rows);
-  const bool avg_order = columns[0].result.average.mean > columns[1].result.average.mean &&
-                         columns[1].result.average.mean > columns[2].result.average.mean;
-  const bool last_order = columns[0].result.last.mean > columns[1].result.last.mean &&
-                          columns[1].result.last.mean > columns[2].result.last.mean;
-  // Order of the three columns, fastest last, as the seed states its result.
+  std::vector<std::string> header{""};
+  for (const Column& c : columns) header.push_back(c.title);
+  report.table(header, rows);
+  // The order of the columns, slowest first, against the order the configuration expects.
   auto order = [&](bool use_last) {
-    std::vector<std::size_t> idx{0, 1, 2};
-    std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+    std::vector<std::size_t> idx(columns.size());
+    for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = k;
+    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
       const double va = use_last ? columns[a].result.last.mean : columns[a].result.average.mean;
       const double vb = use_last ? columns[b].result.last.mean : columns[b].result.average.mean;
       return va > vb;
     });
-    return fmt::format("{} > {} > {}", columns[idx[0]].key, columns[idx[1]].key, columns[idx[2]].key);
+    std::vector<std::string> keys;
+    for (std::size_t k : idx) keys.push_back(columns[k].key);
+    return keys;
   };
-  report.paragraph(fmt::format(
-      "The seed's qualitative result is before > equilibrium > one_shot for both times. Here the order is {} for the "
-      "average (**{}**) and {} for the last arrival (**{}**).",
-      order(false), avg_order ? "as in the seed" : "not as in the seed", order(true),
-      last_order ? "as in the seed" : "not as in the seed"));
+  if (!config.expected_order.empty()) {
+    auto holds = [&](bool use_last) {
+      std::vector<std::string> got = order(use_last), want = config.expected_order;
+      std::erase_if(got, [&](const std::string& k) { return std::find(want.begin(), want.end(), k) == want.end(); });
+      return got == want;
+    };
+    report.paragraph(fmt::format(
+        "The {}'s result is {} for both times. Here the order is {} for the average (**{}**) and {} for the last "
+        "arrival (**{}**).",
+        config.reference_label.empty() ? "expected" : config.reference_label, fmt::join(config.expected_order, " > "),
+        fmt::join(order(false), " > "), holds(false) ? "as expected" : "not as expected", fmt::join(order(true), " > "),
+        holds(true) ? "as expected" : "not as expected"));
+  } else {
+    report.paragraph(fmt::format("Slowest first: {} (average), {} (last arrival).", fmt::join(order(false), " > "),
+                                 fmt::join(order(true), " > ")));
+  }
+  if (scenario.demand.size() > 1 || exit_areas.size() > 1) {
+    report.heading("Per group and per exit");
+    std::vector<std::vector<std::string>> group_rows;
+    for (std::size_t g = 0; g < scenario.demand.size(); ++g) {
+      std::vector<std::string> row{scenario.demand[g].name};
+      for (const Column& c : columns)
+        row.push_back(g < c.result.group_average.size() ? seconds(c.result.group_average[g]) : "–");
+      group_rows.push_back(row);
+    }
+    std::vector<std::string> group_header{"group: mean travel time"};
+    for (const Column& c : columns) group_header.push_back(c.key);
+    report.table(group_header, group_rows);
+    std::vector<std::vector<std::string>> exit_rows;
+    for (std::size_t e = 0; e < exit_areas.size(); ++e) {
+      std::vector<std::string> row{scenario.geometry.areas[exit_areas[e]].name};
+      for (const Column& c : columns)
+        row.push_back(e < c.result.exit_arrived.size()
+                          ? fmt::format("{:.1f} P, {}", c.result.exit_arrived[e].mean, seconds(c.result.exit_average[e]))
+                          : "–");
+      exit_rows.push_back(row);
+    }
+    std::vector<std::string> exit_header{"exit: pedestrians, mean travel time"};
+    for (const Column& c : columns) exit_header.push_back(c.key);
+    report.table(exit_header, exit_rows);
+    report.paragraph("Files: `groups.csv`, `exits.csv` (mean ± sd over the runs of each column).");
+  }
 
   report.heading("Routes (Fig. 6)");
   std::vector<std::vector<std::string>> route_rows;
@@ -410,7 +522,7 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
     route_rows.push_back({r.name, seq, fmt::format("{:.1f} m", r.length_m)});
   }
   report.table({"route", "areas", "length"}, route_rows);
-  report.paragraph("Our route 1 is the shortest (the seed calls it route 4). The band width is " +
+  report.paragraph((config.route_note.empty() ? std::string() : config.route_note + " ") + "The band width is " +
                    fmt::format("Δ = {:g} m.", scenario.routes.band_width_m));
   report.figure("routes.png", "Routes and intermediate destination areas found by the generator");
 
@@ -424,10 +536,19 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
                                     fmt::format("{:.2f} s", last.spread_s), fmt::format("{:.4f}", last.relative_gap),
                                     shares};
   };
+  std::vector<std::vector<std::string>> assignment_rows;
+  std::string stop_reasons;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const std::string label = starts[k] == "equal"         ? "equal (eq)"
+                              : starts[k] == "shortest-97" ? "97 % shortest (s)"
+                                                           : starts[k];
+    assignment_rows.push_back(assignment_row(label.c_str(), assignments[k]));
+    stop_reasons += (k ? " / " : "") + assignments[k].stop_reason;
+  }
   report.table({"initial condition", "iterations", "converged", "spread", "relative gap", "final shares"},
-               {assignment_row("equal (eq)", equal), assignment_row("97 % shortest (s)", shortest)});
-  report.paragraph(fmt::format("Method `{}`; stop: {} / {}.", method_name(settings.method), equal.stop_reason,
-                               shortest.stop_reason));
+               assignment_rows);
+  report.paragraph(fmt::format("Method `{}`, group `{}`; stop: {}.", method_name(settings.method),
+                               scenario.demand[static_cast<std::size_t>(group)].name, stop_reasons));
   report.figure("fig7_travel_times.png", "Fig. 7: mean travel time (measurement area → destination) per iteration");
   report.figure("fig8_route_choice.png", "Fig. 8: route choice ratios per iteration");
 
@@ -439,7 +560,9 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
       row.push_back(l < c.result.line_totals.size() ? fmt::format("{:.1f}", c.result.line_totals[l].mean) : "–");
     door_rows.push_back(row);
   }
-  report.table({"counting line", "before", "equilibrium", "one-shot"}, door_rows);
+  std::vector<std::string> keys_header{"counting line"};
+  for (const Column& c : columns) keys_header.push_back(c.key);
+  report.table(keys_header, door_rows);
 
   report.heading("The long tail: who arrives last, and do the doors keep discharging?");
   std::vector<std::vector<std::string>> tail_rows;
@@ -466,13 +589,13 @@ void run_study(const Scenario& scenario, const StudyOptions& options) {
     }
     discharge_rows.push_back(row);
   }
-  report.table({"counting line", "before", "equilibrium", "one-shot"}, discharge_rows);
+  report.table(keys_header, discharge_rows);
   report.figure("door_discharge.png", "Cumulative forward crossings of every counting line over time (seed " +
                                           std::to_string(options.seed) + ")");
 
-  report.heading("The three columns at seed " + std::to_string(options.seed));
-  write_player_page(partial / "players.html", players, scenario.name + ": Table 1 columns, seed " + std::to_string(options.seed));
-  report.page("players.html", "The representative runs of the three columns on one clock (players.html; pedroute view)", 900);
+  report.heading("The columns at seed " + std::to_string(options.seed));
+  write_player_page(partial / "players.html", players, scenario.name + ": the study's columns, seed " + std::to_string(options.seed));
+  report.page("players.html", "The representative runs of the columns on one clock (players.html; pedroute view)", 900);
 
   report.heading("Density (Figs. 9–11)");
   for (std::size_t k = 0; k < columns.size(); ++k)

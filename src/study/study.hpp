@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "scenario/scenario.hpp"
+#include "study/study_config.hpp"
 
 namespace pedroute {
 
@@ -31,18 +32,11 @@ class StudyInterrupted : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The seed's Table 1 as published (mean ± sd over 100 runs, seconds).
-struct PublishedTable1 {
-  double before_average = 187.1, before_average_sd = 3.2, before_last = 335.0, before_last_sd = 5.8;
-  double equilibrium_average = 163.5, equilibrium_average_sd = 2.4, equilibrium_last = 280.1, equilibrium_last_sd = 5.0;
-  double one_shot_average = 152.3, one_shot_average_sd = 2.3, one_shot_last = 263.4, one_shot_last_sd = 5.8;
-};
-
 // Runs everything and writes the study into options.out. Output is assembled in "<out>.partial" and
 // swapped into place only when complete, so an interrupted study never leaves a mix of old and new
 // files; a rerun after an interruption reuses the finished stages of the partial directory when the
 // scenario and options are unchanged (a key file records them). If the study fails or is stopped,
 // "<out>.partial" keeps only that cache: no output file of an unfinished study is left behind.
-void run_study(const Scenario& scenario, const StudyOptions& options);
+void run_study(const Scenario& scenario, const StudyConfig& config, const StudyOptions& options);
 
 }  // namespace pedroute

@@ -2,7 +2,7 @@
 // the one that minimises it (the sweep itself runs in `pedroute calibrate`).
 #include <gtest/gtest.h>
 
-#include "study/calibration.hpp"
+#include "roca2014/calibration.hpp"
 
 namespace pedroute {
 namespace {

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "dynamic/dynamic_potential.hpp"
-#include "study/case_study.hpp"
+#include "roca2014/case_study.hpp"
 #include "dynamic_test_support.hpp"
 
 namespace pedroute {

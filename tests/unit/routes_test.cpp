@@ -19,7 +19,7 @@
 #include "scenario/scenario.hpp"
 #include "scenario/scenario_routes.hpp"
 #include "routes/route_generator.hpp"
-#include "study/case_study.hpp"
+#include "roca2014/case_study.hpp"
 
 namespace pedroute {
 namespace {

@@ -20,7 +20,7 @@
 #include "field/grid.hpp"
 #include "common/files.hpp"
 #include "scenario/scenario.hpp"
-#include "study/case_study.hpp"
+#include "roca2014/case_study.hpp"
 
 namespace pedroute {
 namespace {

@@ -7,7 +7,7 @@
 #include <functional>
 #include <vector>
 
-#include "study/case_study.hpp"
+#include "roca2014/case_study.hpp"
 #include "study/replications.hpp"
 
 namespace pedroute {

@@ -1,4 +1,4 @@
-#include "study/calibration.hpp"
+#include "roca2014/calibration.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "study/case_study.hpp"
+#include "roca2014/case_study.hpp"
 
 #include <fmt/format.h>
 

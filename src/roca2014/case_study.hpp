@@ -1,6 +1,7 @@
-// study: the seed's case study end to end (Roca et al. 2014 §3, Table 1, Figs. 6–11) — the
-// reconstructed scenario, the calibration of its two door widths, the three columns of Table 1 over
-// many seeded runs, density maps and the report. Everything a `pedroute study` prints comes from here.
+// roca2014: the seed's case study (Roca et al. 2014 §3) as one case of the general study — the
+// reconstructed scenario built in code, whose two door widths `pedroute calibrate` fits against the
+// "before" column. Its scenario file and study configuration (three columns, the two assignment
+// starts, the published Table 1) are data in cases/roca2014/.
 #pragma once
 
 #include "scenario/scenario.hpp"

@@ -1,0 +1,171 @@
+#include "study/study_config.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "common/files.hpp"
+#include "scenario/scenario_error.hpp"
+
+namespace pedroute {
+namespace {
+
+using nlohmann::ordered_json;
+using json = nlohmann::json;
+
+constexpr const char* kRoutingNames[] = {"shortest", "equilibrium", "dynamic-potential"};
+
+struct Reader {
+  std::string file;
+  [[noreturn]] void fail(const std::string& ptr, const std::string& reason) const {
+    throw ScenarioError(file, ptr.empty() ? "/" : ptr, reason);
+  }
+  void keys(const json& j, const std::string& ptr, std::initializer_list<const char*> allowed) const {
+    if (!j.is_object()) fail(ptr, "expected an object");
+    for (const auto& [key, value] : j.items())
+      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
+        fail(ptr + "/" + key, fmt::format("unknown key '{}'", key));
+  }
+  std::string text(const json& j, const std::string& ptr) const {
+    if (!j.is_string() || j.get<std::string>().empty()) fail(ptr, "expected a non-empty string");
+    return j.get<std::string>();
+  }
+  double number(const json& j, const std::string& ptr) const {
+    if (!j.is_number()) fail(ptr, "expected a number");
+    return j.get<double>();
+  }
+};
+
+}  // namespace
+
+StudyConfig parse_study_config(const std::string& json_text, const std::string& file_label) {
+  const Reader R{file_label};
+  json root;
+  try {
+    root = json::parse(json_text);
+  } catch (const json::parse_error& e) {
+    R.fail("", fmt::format("not valid JSON: {}", e.what()));
+  }
+  R.keys(root, "", {"title", "columns", "assignment_starts", "reference", "expected_order", "route_note"});
+  StudyConfig c;
+  if (root.contains("title")) c.title = R.text(root["title"], "/title");
+  if (root.contains("route_note")) c.route_note = R.text(root["route_note"], "/route_note");
+  if (root.contains("assignment_starts")) {
+    const json& s = root["assignment_starts"];
+    if (!s.is_array() || s.empty()) R.fail("/assignment_starts", "expected a non-empty array of start names");
+    c.assignment_starts.clear();
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      const std::string name = R.text(s[k], fmt::format("/assignment_starts/{}", k));
+      if (name != "equal" && name != "shortest-97")
+        R.fail(fmt::format("/assignment_starts/{}", k), fmt::format("unknown start '{}'; known: 'equal', 'shortest-97'", name));
+      c.assignment_starts.push_back(name);
+    }
+  }
+  if (root.contains("columns")) {
+    const json& cols = root["columns"];
+    if (!cols.is_array() || cols.empty()) R.fail("/columns", "expected a non-empty array of columns");
+    c.columns.clear();
+    std::set<std::string> seen;
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      const std::string ptr = fmt::format("/columns/{}", k);
+      R.keys(cols[k], ptr, {"key", "title", "routing", "start"});
+      StudyColumn col;
+      if (!cols[k].contains("key")) R.fail(ptr, "missing required key 'key'");
+      col.key = R.text(cols[k]["key"], ptr + "/key");
+      if (!seen.insert(col.key).second) R.fail(ptr + "/key", fmt::format("column key '{}' is used twice", col.key));
+      col.title = cols[k].contains("title") ? R.text(cols[k]["title"], ptr + "/title") : col.key;
+      if (!cols[k].contains("routing")) R.fail(ptr, "missing required key 'routing'");
+      const std::string routing = R.text(cols[k]["routing"], ptr + "/routing");
+      const auto it = std::find(std::begin(kRoutingNames), std::end(kRoutingNames), routing);
+      if (it == std::end(kRoutingNames))
+        R.fail(ptr + "/routing", fmt::format("unknown routing '{}'; known: 'shortest', 'equilibrium', 'dynamic-potential'", routing));
+      col.routing = static_cast<ColumnRouting>(it - std::begin(kRoutingNames));
+      if (col.routing == ColumnRouting::Equilibrium) {
+        col.start = cols[k].contains("start") ? R.text(cols[k]["start"], ptr + "/start") : c.assignment_starts.front();
+        if (std::find(c.assignment_starts.begin(), c.assignment_starts.end(), col.start) == c.assignment_starts.end())
+          R.fail(ptr + "/start", fmt::format("start '{}' is not among assignment_starts", col.start));
+      } else if (cols[k].contains("start")) {
+        R.fail(ptr + "/start", "only an equilibrium column has a start");
+      }
+      c.columns.push_back(std::move(col));
+    }
+  }
+  auto column_exists = [&](const std::string& key) {
+    return std::any_of(c.columns.begin(), c.columns.end(), [&](const StudyColumn& col) { return col.key == key; });
+  };
+  if (root.contains("reference")) {
+    const json& ref = root["reference"];
+    R.keys(ref, "/reference", {"label", "source", "columns"});
+    c.reference_label = ref.contains("label") ? R.text(ref["label"], "/reference/label") : "reference";
+    if (ref.contains("source")) c.reference_source = R.text(ref["source"], "/reference/source");
+    if (ref.contains("columns")) {
+      const json& cols = ref["columns"];
+      if (!cols.is_object()) R.fail("/reference/columns", "expected an object keyed by column");
+      for (const auto& [key, v] : cols.items()) {
+        const std::string ptr = "/reference/columns/" + key;
+        if (!column_exists(key)) R.fail(ptr, fmt::format("no column '{}'", key));
+        R.keys(v, ptr, {"average_s", "average_sd_s", "last_s", "last_sd_s"});
+        ReferenceValues r;
+        if (v.contains("average_s")) r.average_s = R.number(v["average_s"], ptr + "/average_s");
+        if (v.contains("average_sd_s")) r.average_sd_s = R.number(v["average_sd_s"], ptr + "/average_sd_s");
+        if (v.contains("last_s")) r.last_s = R.number(v["last_s"], ptr + "/last_s");
+        if (v.contains("last_sd_s")) r.last_sd_s = R.number(v["last_sd_s"], ptr + "/last_sd_s");
+        c.reference[key] = r;
+      }
+    }
+  }
+  if (root.contains("expected_order")) {
+    const json& order = root["expected_order"];
+    if (!order.is_array()) R.fail("/expected_order", "expected an array of column keys, slowest first");
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const std::string key = R.text(order[k], fmt::format("/expected_order/{}", k));
+      if (!column_exists(key)) R.fail(fmt::format("/expected_order/{}", k), fmt::format("no column '{}'", key));
+      c.expected_order.push_back(key);
+    }
+  }
+  return c;
+}
+
+StudyConfig load_study_config(const std::string& path) {
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const std::exception& e) {
+    throw ScenarioError(path, "/", e.what());
+  }
+  return parse_study_config(text, path);
+}
+
+std::string study_config_to_json(const StudyConfig& c) {
+  ordered_json j;
+  j["title"] = c.title;
+  j["assignment_starts"] = c.assignment_starts;
+  j["columns"] = ordered_json::array();
+  for (const StudyColumn& col : c.columns) {
+    ordered_json cj{{"key", col.key}, {"title", col.title}, {"routing", kRoutingNames[static_cast<int>(col.routing)]}};
+    if (col.routing == ColumnRouting::Equilibrium) cj["start"] = col.start;
+    j["columns"].push_back(cj);
+  }
+  if (!c.reference_label.empty()) {
+    ordered_json ref{{"label", c.reference_label}};
+    if (!c.reference_source.empty()) ref["source"] = c.reference_source;
+    ordered_json cols = ordered_json::object();
+    for (const auto& [key, r] : c.reference) {
+      ordered_json v = ordered_json::object();
+      if (std::isfinite(r.average_s)) v["average_s"] = r.average_s;
+      if (std::isfinite(r.average_sd_s)) v["average_sd_s"] = r.average_sd_s;
+      if (std::isfinite(r.last_s)) v["last_s"] = r.last_s;
+      if (std::isfinite(r.last_sd_s)) v["last_sd_s"] = r.last_sd_s;
+      cols[key] = v;
+    }
+    ref["columns"] = cols;
+    j["reference"] = ref;
+  }
+  if (!c.expected_order.empty()) j["expected_order"] = c.expected_order;
+  if (!c.route_note.empty()) j["route_note"] = c.route_note;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace pedroute
