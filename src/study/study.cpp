@@ -193,7 +193,7 @@ struct Column {
   ColumnResult result;
 };
 
-std::string seconds(MeanSd v) { return fmt::format("{:.1f} ± {:.1f} s", v.mean, v.sd); }
+std::string seconds(MeanSd v) { return std::isfinite(v.mean) ? fmt::format("{:.1f} ± {:.1f} s", v.mean, v.sd) : "–"; }
 std::string percent_change(double value, double reference) {
   return fmt::format("{:+.1f} %", 100.0 * (value - reference) / reference);
 }

@@ -189,7 +189,9 @@ TEST(Scenario, DocumentedExampleIsValid) {
   ASSERT_NE(start, std::string::npos);
   const std::size_t end = doc.find("```", start + 8);
   const Scenario s = parse_scenario(doc.substr(start + 8, end - start - 8), "docs/scenario-format.md");
-  EXPECT_EQ(s.demand.size(), 2u);
+  ASSERT_EQ(s.demand.size(), 3u);
+  EXPECT_EQ(s.demand[2].destinations, (std::vector<std::string>{"east", "side-exit"}));
+  EXPECT_EQ(scheduled_departures(s.demand[2]).size(), 80u);
   ASSERT_EQ(s.demand[0].routes.size(), 2u);
   EXPECT_EQ(s.demand[0].routes[0].areas, (std::vector<std::string>{"north", "east"}));
   EXPECT_EQ(s.demand[1].flow.at(0).per_hour, 600.0);
