@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <sstream>
 
@@ -80,6 +81,66 @@ TEST(Study, SmallScenarioEndToEnd) {
   ASSERT_EQ(run_cli("study " + (dir / "scenario.json").string() + " --runs 3 --out " + out.string()), 0);
   EXPECT_FALSE(fs::exists(out / "stale.txt"));
   EXPECT_EQ(nlohmann::json::parse(read_file(out / "table1.json")), table);  // same seeds, same numbers
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace pedroute
+
+namespace pedroute {
+namespace {
+
+// The general study (docs/study.md): two groups, one leaving by either of two exits, a timetable,
+// and a configuration with two columns. Per column the exits account for every pedestrian.
+TEST(Study, AnyGroupsExitsAndColumnsFromAConfiguration) {
+  const fs::path dir = fs::temp_directory_path() / "pedroute_general_study_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_file_atomically(dir / "scenario.json", R"({
+    "name": "two exits",
+    "geometry": {"walkable": [[[0,0],[20,0],[20,8],[0,8]]],
+      "areas": [{"name": "hall", "kind": "origin", "polygon": [[6,0.5],[14,0.5],[14,7.5],[6,7.5]]},
+                {"name": "west", "kind": "destination", "polygon": [[0,0],[1,0],[1,8],[0,8]]},
+                {"name": "east", "kind": "destination", "polygon": [[19,0],[20,0],[20,8],[19,8]]}]},
+    "demand": [{"name": "both", "origin": "hall", "destination": ["west", "east"], "count": 30},
+               {"name": "train", "origin": "hall", "destination": "east", "timetable": [{"time_s": 5, "count": 10}]}],
+    "assignment": {"max_iterations": 2}})");
+  write_file_atomically(dir / "study.json", R"({"title": "two columns",
+    "columns": [{"key": "static", "routing": "shortest"}, {"key": "dynamic", "routing": "dynamic-potential"}],
+    "reference": {"label": "guess", "columns": {"static": {"average_s": 10}}}})");
+  const fs::path out = dir / "study";
+  ASSERT_EQ(run_cli("study " + (dir / "scenario.json").string() + " --config " + (dir / "study.json").string() +
+                    " --runs 2 --out " + out.string()),
+            0);
+  const auto table = nlohmann::json::parse(read_file(out / "table1.json"));
+  EXPECT_TRUE(table.contains("static") && table.contains("dynamic") && !table.contains("equilibrium"));
+  std::map<std::string, double> arrived;  // per column: mean pedestrians over the exits
+  std::istringstream exits(read_file(out / "exits.csv"));
+  std::string line;
+  std::getline(exits, line);
+  EXPECT_EQ(line, "column,exit,arrived_mean,arrived_sd,mean_travel_time_s,sd_s");
+  int rows = 0;
+  while (std::getline(exits, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    arrived[cells[0]] += std::stod(cells[2]);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);  // two columns × two exits
+  EXPECT_DOUBLE_EQ(arrived["static"], 40.0);
+  EXPECT_DOUBLE_EQ(arrived["dynamic"], 40.0);
+  const std::string groups = read_file(out / "groups.csv");
+  EXPECT_NE(groups.find("static,train,"), std::string::npos);
+  const std::string md = read_file(out / "report.md");
+  EXPECT_NE(md.find("# two columns"), std::string::npos);
+  EXPECT_NE(md.find("guess: average"), std::string::npos);
+  // A configuration error names the file and pointer and exits 2, writing nothing.
+  write_file_atomically(dir / "bad.json", R"({"columns": [{"key": "x", "routing": "fastest"}]})");
+  EXPECT_EQ(run_cli("study " + (dir / "scenario.json").string() + " --config " + (dir / "bad.json").string() +
+                    " --runs 2 --out " + (dir / "bad").string()),
+            2);
+  EXPECT_FALSE(fs::exists(dir / "bad"));
   fs::remove_all(dir);
 }
 
