@@ -29,6 +29,7 @@
 #include "scenario/scenario_routes.hpp"
 #include "sim/world.hpp"
 #include "study/replications.hpp"
+#include "study/route_readback.hpp"
 #include "study/study_config.hpp"
 #include "common/apportion.hpp"
 #include "common/csv.hpp"
@@ -329,15 +330,23 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
   std::vector<std::vector<std::string>> density_files;
   std::vector<std::vector<DoorDischarge>> discharge;  // per column, from the same representative run
   std::vector<Playback> players;                      // the same runs, played back side by side (view/)
+  std::vector<std::vector<double>> read_back;         // per column: route shares read back from its run
+  std::vector<Area> intermediate_areas;
+  for (const Area& a : with_routes.geometry.areas)
+    if (a.kind == AreaKind::Intermediate) intermediate_areas.push_back(a);
+  const std::vector<RouteChoice>& assigned_routes = with_routes.demand[static_cast<std::size_t>(group)].routes;
   for (const Column& c : columns) {
     RunOptions o = c.options;
     o.seed = options.seed;
     o.threads = threads;
     o.density_times_s = density_times;
     PlaybackRecorder recorder(5.0, c.world->input.model.time_step_s);
-    o.trajectories = &recorder;
+    // The routes walked, read back from the intermediate areas each path stepped on.
+    AreaVisits visits(intermediate_areas, 2, &recorder);
+    o.trajectories = &visits;
     const RunResult r = simulate(*c.world, o);
     players.push_back(recorder.playback(*c.world, r, c.title));
+    read_back.push_back(read_back_shares(visits, r, c.world->input.geometry, group, assigned_routes));
     std::vector<std::string> files;
     for (const DensityMap& m : r.density_maps) {
       const std::string stem = fmt::format("density_{}_{:g}s", c.key, m.time_s);
@@ -525,6 +534,37 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
   report.paragraph((config.route_note.empty() ? std::string() : config.route_note + " ") + "The band width is " +
                    fmt::format("Δ = {:g} m.", scenario.routes.band_width_m));
   report.figure("routes.png", "Routes and intermediate destination areas found by the generator");
+
+  report.heading("Route choice: the equilibrium's shares and those walked in each column");
+  {
+    std::vector<std::vector<std::string>> share_rows;
+    std::ostringstream shares_csv;
+    shares_csv << "column,route,share_walked\n";
+    for (std::size_t r = 0; r <= assigned_routes.size(); ++r) {
+      const std::string name = r < assigned_routes.size() ? assigned_routes[r].name : "none of them";
+      std::vector<std::string> row{r < assigned_routes.size() ? name + " (" + assigned_routes[r].areas.back() + ")" : name};
+      for (std::size_t k = 0; k < columns.size(); ++k) {
+        const double v = read_back[k][r];
+        row.push_back(std::isfinite(v) ? fmt::format("{:.1f} %", 100.0 * v) : "–");
+        shares_csv << fmt::format("{},{},{}\n", columns[k].key, csv_field(name), csv_number(v));
+      }
+      for (std::size_t k = 0; k < starts.size(); ++k)
+        row.push_back(r < assigned_routes.size() ? fmt::format("{:.1f} %", 100.0 * assignments[k].final_shares[r]) : "–");
+      share_rows.push_back(row);
+    }
+    std::vector<std::string> share_header{"route (exit)"};
+    for (const Column& c : columns) share_header.push_back("walked: " + c.key);
+    for (const std::string& st : starts) share_header.push_back("assigned: " + start_label(st));
+    report.table(share_header, share_rows);
+    write_file_atomically(partial / "route_shares.csv", shares_csv.str());
+    report.paragraph(fmt::format(
+        "Group `{}`, representative run (seed {}) of each column. \"Walked\" reads the route back from the "
+        "intermediate areas each pedestrian's path stepped on (and its exit): the route whose areas it visited all of, "
+        "the one with the most areas when several match. For the dynamic potential these are the route choice "
+        "ratios the one-shot assignment implies, to compare with the assignment's final shares (\"assigned\"). "
+        "File: `route_shares.csv`.",
+        scenario.demand[static_cast<std::size_t>(group)].name, options.seed));
+  }
 
   report.heading("Assignment (Figs. 7 and 8)");
   auto assignment_row = [&](const char* label, const AssignmentResult& a) {
