@@ -339,6 +339,38 @@ RouteSet generate_routes(const Geometry& geometry, const Grid& grid, const Route
         r.areas.push_back(r.destination);
         if (std::isfinite(r.length_m)) routes.push_back(std::move(r));
       }
+      // A destination set: every exit that is the nearest one for some of the origin is an
+      // alternative, even where no decision separates it (an origin spanning the catchments of
+      // several exits reaches them without crossing a split band): the direct route to it.
+      if (set.size() > 1) {
+        std::vector<int> nearest_for(set.size(), 0);
+        for (int c : origins[o].cells) {
+          std::size_t best = set.size();
+          double best_d = kInfinity;
+          for (std::size_t k = 0; k < set.size(); ++k) {
+            const double d = destination_field(set[k]).field.at_cell(c);
+            if (d < best_d) best_d = d, best = k;
+          }
+          if (best < set.size()) ++nearest_for[best];
+        }
+        for (std::size_t k = 0; k < set.size(); ++k) {
+          if (nearest_for[k] == 0 ||
+              std::any_of(routes.begin(), routes.end(), [&](const Route& r) { return r.destination == set[k]; }))
+            continue;
+          Route r;
+          r.origin = origins[o].name;
+          r.destinations = set;
+          r.destination = set[k];
+          r.areas = {set[k]};
+          const DistanceField& f = destination_field(set[k]).field;
+          double sum = 0.0;
+          int count = 0;
+          for (int c : origins[o].cells)
+            if (std::isfinite(f.at_cell(c))) sum += f.at_cell(c), ++count;
+          r.length_m = count > 0 ? sum / count : kInfinity;
+          if (std::isfinite(r.length_m)) routes.push_back(std::move(r));
+        }
+      }
       std::stable_sort(routes.begin(), routes.end(), [](const Route& a, const Route& b) {
         return a.length_m != b.length_m ? a.length_m < b.length_m : a.areas < b.areas;
       });

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include "outputs/run_results.hpp"
@@ -82,6 +83,18 @@ TEST(DestinationSet, GeneratedRoutesEndAtDifferentExits) {
     ASSERT_FALSE(std::isnan(p.arrival_s));
     EXPECT_EQ(world.input.geometry.areas[p.exit].name, d.routes[p.route].areas.back());
   }
+}
+
+// The four-exit hall (cases/): its origin spans the catchments of all four exits, and no split band
+// separates two of them from the origin; still every exit is a route (the direct one where no
+// decision leads there).
+TEST(DestinationSet, EveryExitNearestForPartOfTheOriginIsARoute) {
+  const Scenario sc = load_scenario(std::filesystem::path(PEDROUTE_SOURCE_DIR) / "cases/hall-four-exits/scenario.json");
+  const GeneratedRoutes g = with_generated_routes(sc, sc.routes, false);
+  std::vector<std::string> ends;
+  for (const RouteChoice& rc : g.scenario.demand.at(0).routes) ends.push_back(rc.areas.back());
+  for (const std::string& exit : sc.demand.at(0).destinations)
+    EXPECT_NE(std::find(ends.begin(), ends.end(), exit), ends.end()) << exit;
 }
 
 TEST(DestinationSet, DynamicPotentialHeadsForTheSet) {
