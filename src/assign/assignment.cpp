@@ -1,5 +1,7 @@
 #include "assign/assignment.hpp"
 
+#include "assign/class_assignment.hpp"
+
 #include "common/apportion.hpp"
 #include "model/random.hpp"
 
@@ -9,11 +11,7 @@
 #include <numeric>
 #include <stdexcept>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
-#include "distributed/ranks.hpp"
 
 namespace pedroute {
 
@@ -266,20 +264,10 @@ std::vector<double> next_shares(AssignmentMethod method, const MethodParameters&
   return p;
 }
 
-namespace {
-
-// Wire form of one replication's costs (distributed/wire.hpp), doubles bit for bit.
-void encode_route_costs(WireWriter& w, const RouteCosts& c) {
-  w.f64s(c.mean_travel_time_s), w.i64s(c.arrived), w.f64(c.mean_global_s), w.f64(c.last_arrival_s);
+std::vector<double> floor_shares(std::vector<double> shares, double p_min) {
+  apply_floor(shares, p_min);
+  return shares;
 }
-
-RouteCosts decode_route_costs(WireReader& r) {
-  RouteCosts c;
-  c.mean_travel_time_s = r.f64s(), c.arrived = r.i64s(), c.mean_global_s = r.f64(), c.last_arrival_s = r.f64();
-  return c;
-}
-
-}  // namespace
 
 AssignmentResult assign(const AssignmentSettings& settings, int total_pedestrians, int n_routes,
                         std::vector<double> initial, const RunFunction& run, std::uint64_t base_seed,
@@ -288,87 +276,17 @@ AssignmentResult assign(const AssignmentSettings& settings, int total_pedestrian
   if (total_pedestrians <= 0) throw std::invalid_argument("assignment: need at least one pedestrian");
   if (static_cast<int>(initial.size()) != n_routes)
     throw std::invalid_argument("assignment: initial shares must have one entry per route");
-  if (settings.replications < 1 || settings.max_iterations < 1)
-    throw std::invalid_argument("assignment: replications and max_iterations must be ≥ 1");
   if (!run) throw std::invalid_argument("assignment: no run function");
-
-  AssignmentResult result;
-  result.method = settings.method;
-  result.init = settings.init;
-  result.total_pedestrians = total_pedestrians;
-  result.replications = settings.replications;
-
-  const bool seed_method = settings.method == AssignmentMethod::Seed;
-  const int min_count = seed_method ? 0 : parameters.min_pedestrians_per_route;
-  std::vector<double> shares = std::move(initial);
-  if (seed_method) normalise(shares);
-  else apply_floor(shares, total_pedestrians > 0 ? static_cast<double>(min_count) / total_pedestrians : 0.0);
-
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-  const Ranks ranks = world_ranks();
-  MethodState state;
-  int gap_streak = 0;
-  const int R = settings.replications;
-  for (int k = 1; k <= settings.max_iterations; ++k) {
-    IterationRecord rec;
-    rec.iteration = k;
-    rec.shares = shares;
-    rec.counts = shares_to_counts(shares, total_pedestrians, min_count);
-
-    // Each replication writes its own slot; pooling runs in index order, so the result does not
-    // depend on the number of threads.
-    // Under mpirun this rank runs its share of the replications; share_results then gives every
-    // rank all of them, so every rank updates the shares identically (only rank 0 writes them).
-    std::vector<RouteCosts> runs(R);
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<int>(0, R, 1), [&](const tbb::blocked_range<int>& range) {
-        for (int i = range.begin(); i != range.end(); ++i)
-          if (ranks.owns(i)) runs[i] = run(rec.counts, replication_seed(base_seed, k, i, parameters.common_random_numbers));
-      });
-    });
-    share_results<RouteCosts>(runs, ranks, encode_route_costs, decode_route_costs);
-    const RouteCosts pooled = pool_replications(runs, n_routes);
-    rec.mean_travel_time_s = pooled.mean_travel_time_s;
-    rec.arrived = pooled.arrived;
-    for (int r = 0; r < n_routes; ++r)
-      if (rec.counts[r] <= 0) rec.mean_travel_time_s[r] = kNaN;
-    double sum = 0.0;
-    long arrived = 0;
-    for (int r = 0; r < n_routes; ++r) {
-      if (!known(rec.mean_travel_time_s[r])) continue;
-      sum += rec.mean_travel_time_s[r] * rec.arrived[r];
-      arrived += rec.arrived[r];
-    }
-    rec.overall_mean_s = arrived > 0 ? sum / static_cast<double>(arrived) : kNaN;
-    rec.spread_s = travel_time_spread(rec.counts, rec.mean_travel_time_s);
-    rec.relative_gap = relative_gap(rec.counts, rec.mean_travel_time_s);
-    rec.mean_global_s = pooled.mean_global_s;
-    rec.last_arrival_s = pooled.last_arrival_s;
-    rec.runs = k * R;
-    result.iterations.push_back(rec);
-    if (progress) progress(rec);
-
-    bool stop = false;
-    if (seed_method) {
-      stop = arrived > 0 && rec.spread_s <= settings.spread_tolerance_s;
-      if (stop) result.stop_reason = "spread of loaded routes' mean travel times ≤ spread_tolerance_s";
-    } else {
-      gap_streak = known(rec.relative_gap) && rec.relative_gap <= settings.gap_tolerance ? gap_streak + 1 : 0;
-      stop = gap_streak >= parameters.consecutive_gap_iterations;
-      if (stop) result.stop_reason = "relative gap ≤ gap_tolerance in consecutive iterations";
-    }
-    if (stop) {
-      result.converged = true;
-      break;
-    }
-    if (k == settings.max_iterations) break;
-    shares = next_shares(settings.method, parameters, shares, rec.counts, rec.mean_travel_time_s, k,
-                         total_pedestrians, state);
-  }
-  if (!result.converged) result.stop_reason = "max_iterations reached";
-  result.final_shares = result.iterations.back().shares;
-  result.final_counts = result.iterations.back().counts;
-  return result;
+  // One class: the multi-class driver does exactly the single-group iteration.
+  const ClassRunFunction one_class = [&run](const std::vector<std::vector<int>>& counts, std::uint64_t seed) {
+    return std::vector<RouteCosts>{run(counts.front(), seed)};
+  };
+  ClassProgressCallback class_progress;
+  if (progress) class_progress = [&progress](const ClassIterationRecord& it) { progress(it.classes.front()); };
+  const ClassAssignmentResult result =
+      assign_classes(settings, {ClassDemand{.group = 0, .pedestrians = total_pedestrians, .initial = std::move(initial)}},
+                     one_class, base_seed, threads, class_progress, parameters);
+  return result.class_result(0);
 }
 
 }  // namespace pedroute

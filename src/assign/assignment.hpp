@@ -93,6 +93,10 @@ std::uint64_t replication_seed(std::uint64_t base_seed, int iteration, int repli
 // Pools R replications: per-route mean weighted by arrivals, global values averaged.
 RouteCosts pool_replications(const std::vector<RouteCosts>& runs, int n_routes);
 
+// The shares normalised, then every one raised to at least p_min (the deficit taken from the shares
+// above p_min in proportion to their excess); p_min ≤ 0: normalised only.
+std::vector<double> floor_shares(std::vector<double> shares, double p_min);
+
 // Memory the methods carry between iterations.
 struct MethodState {
   std::vector<double> cost;  // last known (seed, msa, vissim) or smoothed (gawron) cost; NaN = never known
@@ -107,7 +111,8 @@ std::vector<double> next_shares(AssignmentMethod method, const MethodParameters&
 
 // ---- the driver ----
 
-// Runs the assignment from `initial` shares (size n_routes, summing to 1). threads ≤ 0: all cores.
+// Runs the assignment of one group from `initial` shares (size n_routes, summing to 1): the
+// one-class case of assign_classes() (class_assignment.hpp). threads ≤ 0: all cores.
 AssignmentResult assign(const AssignmentSettings& settings, int total_pedestrians, int n_routes,
                         std::vector<double> initial, const RunFunction& run, std::uint64_t base_seed,
                         int threads, const ProgressCallback& progress = {},

@@ -18,6 +18,10 @@ struct AssignmentSettings {
   int max_iterations = 60;
   double spread_tolerance_s = 0.5;  // seed: all loaded routes within 0.5 s
   double gap_tolerance = 0.005;     // relative gap for the better methods
+  // Departure-time slices (assignment_classes.hpp): 0 = one class per group; otherwise shares per
+  // group and slice of this width, slices with fewer than min_class_pedestrians merged.
+  double slice_s = 0.0;
+  int min_class_pedestrians = 40;  // = kDefaultMinClassPedestrians
 };
 
 std::string method_name(AssignmentMethod method);  // "seed" | "gawron" | "msa" | "vissim"
