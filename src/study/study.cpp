@@ -19,6 +19,7 @@
 #include "assign/assignment.hpp"
 #include "outputs/assignment_files.hpp"
 #include "assign/simulation_costs.hpp"
+#include "assign/world_assignment.hpp"
 #include "common/files.hpp"
 #include "common/hash.hpp"
 #include "common/progress.hpp"
@@ -125,6 +126,27 @@ AssignmentResult assignment_from_json(const json& j) {
   return r;
 }
 
+// One assignment start: each class's iterations as a single-group result, the overall gap.
+struct StartResult {
+  std::vector<AssignmentResult> classes;
+  std::vector<double> relative_gap;  // per iteration, over all classes
+  int min_pedestrians_per_route = 0;
+};
+
+json to_json(const StartResult& r) {
+  json classes = json::array();
+  for (const AssignmentResult& c : r.classes) classes.push_back(to_json(c));
+  return {{"classes", classes}, {"relative_gap", nan_list(r.relative_gap)}, {"min_pedestrians_per_route", r.min_pedestrians_per_route}};
+}
+
+StartResult start_from_json(const json& j) {
+  StartResult r;
+  for (const json& c : j.at("classes")) r.classes.push_back(assignment_from_json(c));
+  for (const json& g : j.at("relative_gap")) r.relative_gap.push_back(null_to_nan(g));
+  r.min_pedestrians_per_route = j.at("min_pedestrians_per_route");
+  return r;
+}
+
 json to_json(const std::vector<RunSummary>& runs) {
   json out = json::array();
   for (const RunSummary& s : runs)
@@ -225,27 +247,33 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
   const RouteGeneratorSettings& route_settings = generated.settings;
   const RouteSet& routes = generated.routes;
   const Scenario& with_routes = generated.scenario;
-  // The group whose route choice is assigned: the first with routes.
-  int group = -1;
-  for (std::size_t g = 0; g < with_routes.demand.size() && group < 0; ++g)
-    if (!with_routes.demand[g].routes.empty()) group = static_cast<int>(g);
-  if (group < 0) throw std::runtime_error("the route generator found no route for any demand group");
+  // Every group with alternatives is assigned, all together (multi-class; with assignment.slice_s,
+  // per departure-time slice too).
+  const std::vector<int> assigned = groups_with_routes(with_routes.demand);
+  if (assigned.empty()) throw std::runtime_error("the route generator found no alternative routes for any demand group");
   const World world_routes = build_world(with_routes);
   write_file_atomically(partial / "routes.json", routes_json(routes, world_direct.grid.spec.h, scenario.grid.wall_penalty));
   render_routes(partial / "routes.png", scenario, world_direct.grid, routes,
                 fmt::format("{}: {} routes, Δ = {:g} m", scenario.name, routes.routes.size(), route_settings.band_width_m));
   write_file_atomically(partial / "scenario-with-routes.json", scenario_to_json(with_routes));
-  const int n_routes = static_cast<int>(with_routes.demand.at(group).routes.size());
-  std::vector<std::string> route_names;
-  for (const RouteChoice& r : with_routes.demand.at(group).routes) route_names.push_back(r.name);
-  const int total = static_cast<int>(scheduled_departures(scenario.demand.at(group)).size());
+  auto route_names_of = [&](int g) {
+    std::vector<std::string> names;
+    for (const RouteChoice& r : with_routes.demand.at(static_cast<std::size_t>(g)).routes) names.push_back(r.name);
+    return names;
+  };
 
-  // 2. Assignment from both initial conditions (seed §3, Figs. 7 and 8).
+  // 2. Assignment from each configured start (seed §3, Figs. 7 and 8).
   AssignmentSettings settings = scenario.assignment;
   if (options.assignment_replications > 0) settings.replications = options.assignment_replications;
-  RunOptions base;
-  base.threads = 1;
-  const RunFunction run = simulation_run_function(world_routes, group, base);
+  const AssignmentClasses classes =
+      assignment_classes(with_routes.demand, assigned, settings.slice_s, settings.min_class_pedestrians);
+  auto class_label = [&](std::size_t c) {
+    const AssignmentClass& k = classes.list[c];
+    std::string label = with_routes.demand[static_cast<std::size_t>(k.group)].name;
+    if (classes.slice_s > 0.0)
+      label += fmt::format(" [{:g}, {:g}) s", k.first_slice * classes.slice_s, (k.last_slice + 1) * classes.slice_s);
+    return label;
+  };
   // The starts are independent: run them side by side (each is deterministic on its own).
   const std::vector<std::string>& starts = config.assignment_starts;
   std::string starts_text;
@@ -254,19 +282,24 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
                                static_cast<long>(starts.size()) * settings.max_iterations);
   std::atomic<long> iterations_done{0};
   auto assignment = [&](const std::string& init) {
-    if (auto cached = cache.get("assignment_" + init)) return assignment_from_json(*cached);
-    const AssignmentResult result =
-        assign(settings, total, n_routes, initial_shares(init, n_routes), run, options.seed, 1,
-               [&](const IterationRecord& it) {
-                 stop_if_asked(options);
-                 const long k = ++iterations_done;
-                 std::lock_guard lock(progress_mutex);
-                 assignment_progress.update(k, fmt::format("{} it {}: spread {:.2f} s", init, it.iteration, it.spread_s));
-               });
-    cache.put("assignment_" + init, to_json(result));
-    return result;
+    if (auto cached = cache.get("assignment_" + init)) return start_from_json(*cached);
+    AssignmentSettings s = settings;
+    s.init = init;
+    const WorldAssignment a =
+        assign_world(world_routes, s, {assigned, {}}, options.seed, 1, [&](const ClassIterationRecord& it) {
+          stop_if_asked(options);
+          const long k = ++iterations_done;
+          std::lock_guard lock(progress_mutex);
+          assignment_progress.update(k, fmt::format("{} it {}: gap {:.4f}", init, it.iteration, it.relative_gap));
+        });
+    StartResult r;
+    for (std::size_t c = 0; c < a.classes.list.size(); ++c) r.classes.push_back(a.result.class_result(static_cast<int>(c)));
+    for (const ClassIterationRecord& it : a.result.iterations) r.relative_gap.push_back(it.relative_gap);
+    r.min_pedestrians_per_route = a.result.min_pedestrians_per_route;
+    cache.put("assignment_" + init, to_json(r));
+    return r;
   };
-  std::vector<AssignmentResult> assignments(starts.size());
+  std::vector<StartResult> assignments(starts.size());
   if (world_ranks().size > 1) {
     // Under mpirun the ranks exchange every iteration's replications from this thread (MPI is
     // initialised for the main thread only), so the starts run one after the other.
@@ -277,15 +310,47 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
     });
   }
   assignment_progress.finish();
-  std::vector<AssignmentCurve> curves;
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    write_iterations_csv(partial / ("assignment_" + starts[k] + ".csv"), assignments[k]);
-    write_assignment_json(partial / ("assignment_" + starts[k] + ".json"), assignments[k], route_names);
-    curves.push_back({&assignments[k], start_label(starts[k])});
+  // Files per start and class (one class: the names of the single-group study); Figs. 7–8 of the
+  // first class; the relative gap of every class and overall.
+  for (std::size_t c = 0; c < classes.list.size(); ++c) {
+    const std::string suffix = classes.list.size() == 1 ? "" : fmt::format("_class{}", c + 1);
+    const std::vector<std::string> names = route_names_of(classes.list[c].group);
+    std::vector<AssignmentCurve> curves;
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      write_iterations_csv(partial / ("assignment_" + starts[k] + suffix + ".csv"), assignments[k].classes[c]);
+      write_assignment_json(partial / ("assignment_" + starts[k] + suffix + ".json"), assignments[k].classes[c], names);
+      curves.push_back({&assignments[k].classes[c], start_label(starts[k])});
+    }
+    render_assignment_figures(partial / ("fig7_travel_times" + suffix + ".png"),
+                              partial / ("fig8_route_choice" + suffix + ".png"), curves, names);
   }
-  render_assignment_figures(partial / "fig7_travel_times.png", partial / "fig8_route_choice.png", curves, route_names);
-  auto assignment_of = [&](const std::string& start) -> const AssignmentResult& {
-    return assignments[static_cast<std::size_t>(std::find(starts.begin(), starts.end(), start) - starts.begin())];
+  {
+    std::vector<Series> gaps;
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      for (std::size_t c = 0; c < classes.list.size() && classes.list.size() > 1; ++c) {
+        Series sr{class_label(c) + " (" + start_label(starts[k]) + ")", {}, {}};
+        sr.dashed = k > 0;
+        sr.colour_index = static_cast<int>(c) + 1;
+        for (const IterationRecord& it : assignments[k].classes[c].iterations)
+          if (std::isfinite(it.relative_gap) && it.relative_gap > 0.0) sr.x.push_back(it.iteration), sr.y.push_back(it.relative_gap);
+        gaps.push_back(std::move(sr));
+      }
+      Series all{"all classes (" + start_label(starts[k]) + ")", {}, {}};
+      all.dashed = k > 0;
+      for (std::size_t i = 0; i < assignments[k].relative_gap.size(); ++i)
+        if (std::isfinite(assignments[k].relative_gap[i]))
+          all.x.push_back(static_cast<double>(i + 1)), all.y.push_back(assignments[k].relative_gap[i]);
+      gaps.push_back(std::move(all));
+    }
+    PlotOptions gap_options;
+    gap_options.title = "Relative gap per iteration";
+    gap_options.x_label = "iteration";
+    gap_options.y_label = "relative gap";
+    gap_options.y_from_zero = true;
+    render_plot(partial / "assignment_gap.png", gaps, gap_options);
+  }
+  auto start_index = [&](const std::string& start) {
+    return static_cast<std::size_t>(std::find(starts.begin(), starts.end(), start) - starts.begin());
   };
 
   // 3. Table 1: many seeded runs of each configuration.
@@ -294,16 +359,10 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
     Column c{sc.key, sc.title, &world_direct, {}, {}};
     if (sc.routing == ColumnRouting::Equilibrium) {
       c.world = &world_routes;
-      c.options.route_counts.assign(with_routes.demand.size(), {});
-      c.options.route_counts[static_cast<std::size_t>(group)] = shares_to_counts(assignment_of(sc.start).final_shares, total);
-      // Other groups with routes keep their scenario shares.
-      for (std::size_t g = 0; g < with_routes.demand.size(); ++g) {
-        if (static_cast<int>(g) == group || with_routes.demand[g].routes.empty()) continue;
-        std::vector<double> shares;
-        for (const RouteChoice& r : with_routes.demand[g].routes) shares.push_back(r.share);
-        c.options.route_counts[g] = counts_from_shares(shares, static_cast<int>(scheduled_departures(with_routes.demand[g]).size()));
-      }
-      if (with_routes.demand.size() == 1) c.options.route_counts = {c.options.route_counts[0]};
+      const StartResult& a = assignments[start_index(sc.start)];
+      std::vector<std::vector<double>> shares;
+      for (const AssignmentResult& r : a.classes) shares.push_back(r.final_shares);
+      c.options = equilibrium_run_options(world_routes, classes, shares, options.seed, a.min_pedestrians_per_route);
     }
     if (sc.routing == ColumnRouting::DynamicPotential) c.options.dynamic_potential = true;
     columns.push_back(std::move(c));
@@ -330,11 +389,11 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
   std::vector<std::vector<std::string>> density_files;
   std::vector<std::vector<DoorDischarge>> discharge;  // per column, from the same representative run
   std::vector<Playback> players;                      // the same runs, played back side by side (view/)
-  std::vector<std::vector<double>> read_back;         // per column: route shares read back from its run
+  std::vector<std::vector<std::vector<double>>> read_back;  // per column and assigned group: route shares walked
   std::vector<Area> intermediate_areas;
   for (const Area& a : with_routes.geometry.areas)
     if (a.kind == AreaKind::Intermediate) intermediate_areas.push_back(a);
-  const std::vector<RouteChoice>& assigned_routes = with_routes.demand[static_cast<std::size_t>(group)].routes;
+
   for (const Column& c : columns) {
     RunOptions o = c.options;
     o.seed = options.seed;
@@ -346,7 +405,11 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
     o.trajectories = &visits;
     const RunResult r = simulate(*c.world, o);
     players.push_back(recorder.playback(*c.world, r, c.title));
-    read_back.push_back(read_back_shares(visits, r, c.world->input.geometry, group, assigned_routes));
+    std::vector<std::vector<double>> per_group;
+    for (int g : assigned)
+      per_group.push_back(read_back_shares(visits, r, c.world->input.geometry, g,
+                                           with_routes.demand[static_cast<std::size_t>(g)].routes));
+    read_back.push_back(std::move(per_group));
     std::vector<std::string> files;
     for (const DensityMap& m : r.density_maps) {
       const std::string stem = fmt::format("density_{}_{:g}s", c.key, m.time_s);
@@ -537,60 +600,75 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
 
   report.heading("Route choice: the equilibrium's shares and those walked in each column");
   {
-    std::vector<std::vector<std::string>> share_rows;
     std::ostringstream shares_csv;
-    shares_csv << "column,route,share_walked\n";
-    for (std::size_t r = 0; r <= assigned_routes.size(); ++r) {
-      const std::string name = r < assigned_routes.size() ? assigned_routes[r].name : "none of them";
-      std::vector<std::string> row{r < assigned_routes.size() ? name + " (" + assigned_routes[r].areas.back() + ")" : name};
-      for (std::size_t k = 0; k < columns.size(); ++k) {
-        const double v = read_back[k][r];
-        row.push_back(std::isfinite(v) ? fmt::format("{:.1f} %", 100.0 * v) : "–");
-        shares_csv << fmt::format("{},{},{}\n", columns[k].key, csv_field(name), csv_number(v));
+    shares_csv << "column,group,route,share_walked\n";
+    for (std::size_t i = 0; i < assigned.size(); ++i) {
+      const int g = assigned[i];
+      const std::vector<RouteChoice>& routes = with_routes.demand[static_cast<std::size_t>(g)].routes;
+      std::vector<std::vector<std::string>> share_rows;
+      for (std::size_t r = 0; r <= routes.size(); ++r) {
+        const std::string name = r < routes.size() ? routes[r].name : "none of them";
+        std::vector<std::string> row{r < routes.size() ? name + " (" + routes[r].areas.back() + ")" : name};
+        for (std::size_t k = 0; k < columns.size(); ++k) {
+          const double v = read_back[k][i][r];
+          row.push_back(std::isfinite(v) ? fmt::format("{:.1f} %", 100.0 * v) : "–");
+          shares_csv << fmt::format("{},{},{},{}\n", columns[k].key, csv_field(with_routes.demand[static_cast<std::size_t>(g)].name),
+                                    csv_field(name), csv_number(v));
+        }
+        // The assigned shares of the group's classes (one per departure slice when sliced).
+        for (std::size_t k = 0; k < starts.size(); ++k)
+          for (std::size_t c = 0; c < classes.list.size(); ++c) {
+            if (classes.list[c].group != g) continue;
+            const std::vector<double>& f = assignments[k].classes[c].final_shares;
+            row.push_back(r < f.size() ? fmt::format("{:.1f} %", 100.0 * f[r]) : "–");
+          }
+        share_rows.push_back(row);
       }
-      for (std::size_t k = 0; k < starts.size(); ++k)
-        row.push_back(r < assigned_routes.size() ? fmt::format("{:.1f} %", 100.0 * assignments[k].final_shares[r]) : "–");
-      share_rows.push_back(row);
+      std::vector<std::string> share_header{with_routes.demand[static_cast<std::size_t>(g)].name + ": route (exit)"};
+      for (const Column& c : columns) share_header.push_back("walked: " + c.key);
+      for (const std::string& st : starts)
+        for (std::size_t c = 0; c < classes.list.size(); ++c)
+          if (classes.list[c].group == g)
+            share_header.push_back("assigned (" + start_label(st) + ")" +
+                                   (classes.slice_s > 0.0 ? ": " + class_label(c) : std::string()));
+      report.table(share_header, share_rows);
     }
-    std::vector<std::string> share_header{"route (exit)"};
-    for (const Column& c : columns) share_header.push_back("walked: " + c.key);
-    for (const std::string& st : starts) share_header.push_back("assigned: " + start_label(st));
-    report.table(share_header, share_rows);
     write_file_atomically(partial / "route_shares.csv", shares_csv.str());
     report.paragraph(fmt::format(
-        "Group `{}`, representative run (seed {}) of each column. \"Walked\" reads the route back from the "
-        "intermediate areas each pedestrian's path stepped on (and its exit): the route whose areas it visited all of, "
-        "the one with the most areas when several match. For the dynamic potential these are the route choice "
-        "ratios the one-shot assignment implies, to compare with the assignment's final shares (\"assigned\"). "
-        "File: `route_shares.csv`.",
-        scenario.demand[static_cast<std::size_t>(group)].name, options.seed));
+        "Representative run (seed {}) of each column. \"Walked\" reads the route back from the intermediate areas "
+        "each pedestrian's path stepped on (and its exit): the route whose areas it visited all of, the one with the "
+        "most areas when several match. For the dynamic potential these are the route choice ratios the one-shot "
+        "assignment implies, to compare with the assignment's final shares (\"assigned\"). File: `route_shares.csv`.",
+        options.seed));
   }
 
   report.heading("Assignment (Figs. 7 and 8)");
-  auto assignment_row = [&](const char* label, const AssignmentResult& a) {
-    std::string shares;
-    for (std::size_t k = 0; k < a.final_shares.size(); ++k)
-      shares += fmt::format("{}{}: {:.1f} %", k ? ", " : "", route_names[k], 100.0 * a.final_shares[k]);
-    const IterationRecord& last = a.iterations.back();
-    return std::vector<std::string>{label, std::to_string(a.iterations.size()), a.converged ? "yes" : "no",
-                                    fmt::format("{:.2f} s", last.spread_s), fmt::format("{:.4f}", last.relative_gap),
-                                    shares};
-  };
   std::vector<std::vector<std::string>> assignment_rows;
   std::string stop_reasons;
   for (std::size_t k = 0; k < starts.size(); ++k) {
-    const std::string label = starts[k] == "equal"         ? "equal (eq)"
+    const std::string start = starts[k] == "equal"         ? "equal (eq)"
                               : starts[k] == "shortest-97" ? "97 % shortest (s)"
                                                            : starts[k];
-    assignment_rows.push_back(assignment_row(label.c_str(), assignments[k]));
-    stop_reasons += (k ? " / " : "") + assignments[k].stop_reason;
+    for (std::size_t c = 0; c < classes.list.size(); ++c) {
+      const AssignmentResult& a = assignments[k].classes[c];
+      const std::vector<std::string> names = route_names_of(classes.list[c].group);
+      std::string shares;
+      for (std::size_t r = 0; r < a.final_shares.size(); ++r)
+        shares += fmt::format("{}{}: {:.1f} %", r ? ", " : "", names[r], 100.0 * a.final_shares[r]);
+      const IterationRecord& last = a.iterations.back();
+      assignment_rows.push_back({start, class_label(c), std::to_string(a.iterations.size()), a.converged ? "yes" : "no",
+                                 fmt::format("{:.2f} s", last.spread_s), fmt::format("{:.4f}", last.relative_gap), shares});
+    }
+    stop_reasons += (k ? " / " : "") + assignments[k].classes.front().stop_reason;
   }
-  report.table({"initial condition", "iterations", "converged", "spread", "relative gap", "final shares"},
+  report.table({"initial condition", "class", "iterations", "converged", "spread", "relative gap", "final shares"},
                assignment_rows);
-  report.paragraph(fmt::format("Method `{}`, group `{}`; stop: {}.", method_name(settings.method),
-                               scenario.demand[static_cast<std::size_t>(group)].name, stop_reasons));
+  report.paragraph(fmt::format("Method `{}`; stop: {}. Figs. 7–8 show the first class ({}){}.", method_name(settings.method),
+                               stop_reasons, class_label(0),
+                               classes.list.size() > 1 ? "; the others are in `fig7_travel_times_class<k>.png`, `fig8_route_choice_class<k>.png`" : ""));
   report.figure("fig7_travel_times.png", "Fig. 7: mean travel time (measurement area → destination) per iteration");
   report.figure("fig8_route_choice.png", "Fig. 8: route choice ratios per iteration");
+  report.figure("assignment_gap.png", "Relative gap per iteration, per class and over all classes (the convergence of the assignment)");
 
   report.heading("Door usage (mean crossings per run)");
   std::vector<std::vector<std::string>> door_rows;
