@@ -26,7 +26,9 @@ namespace fs = std::filesystem;
 pid_t start_study(const fs::path& out) {
   const std::string scenario = std::string(PEDROUTE_SOURCE_DIR) + "/scenarios/figure1-obstacle.json";
   const std::string out_text = out.string();
-  const char* argv[] = {PEDROUTE_CLI, "study", scenario.c_str(), "--runs", "20", "--replications", "1",
+  // The paper's configuration: two assignment starts, both cached before the interrupt.
+  const std::string config = std::string(PEDROUTE_SOURCE_DIR) + "/cases/roca2014/study.json";
+  const char* argv[] = {PEDROUTE_CLI, "study", scenario.c_str(), "--config", config.c_str(), "--runs", "20", "--replications", "1",
                         "--threads", "2", "--out", out_text.c_str(), nullptr};
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
