@@ -313,7 +313,8 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
   // Files per start and class (one class: the names of the single-group study); Figs. 7–8 of the
   // first class; the relative gap of every class and overall.
   for (std::size_t c = 0; c < classes.list.size(); ++c) {
-    const std::string suffix = classes.list.size() == 1 ? "" : fmt::format("_class{}", c + 1);
+    // The first class keeps the single-group names; further classes add their number.
+    const std::string suffix = c == 0 ? "" : fmt::format("_class{}", c + 1);
     const std::vector<std::string> names = route_names_of(classes.list[c].group);
     std::vector<AssignmentCurve> curves;
     for (std::size_t k = 0; k < starts.size(); ++k) {
@@ -665,7 +666,7 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
                assignment_rows);
   report.paragraph(fmt::format("Method `{}`; stop: {}. Figs. 7–8 show the first class ({}){}.", method_name(settings.method),
                                stop_reasons, class_label(0),
-                               classes.list.size() > 1 ? "; the others are in `fig7_travel_times_class<k>.png`, `fig8_route_choice_class<k>.png`" : ""));
+                               classes.list.size() > 1 ? "; class k ≥ 2 in `fig7_travel_times_class<k>.png`, `fig8_route_choice_class<k>.png` and `assignment_<start>_class<k>.csv|json`" : ""));
   report.figure("fig7_travel_times.png", "Fig. 7: mean travel time (measurement area → destination) per iteration");
   report.figure("fig8_route_choice.png", "Fig. 8: route choice ratios per iteration");
   report.figure("assignment_gap.png", "Relative gap per iteration, per class and over all classes (the convergence of the assignment)");
@@ -708,7 +709,7 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
     discharge_rows.push_back(row);
   }
   report.table(keys_header, discharge_rows);
-  report.figure("door_discharge.png", "Cumulative forward crossings of every counting line over time (seed " +
+  report.figure("door_discharge.png", "Cumulative crossings of every counting line over time, in the direction most crossed (seed " +
                                           std::to_string(options.seed) + ")");
 
   report.heading("The columns at seed " + std::to_string(options.seed));

@@ -66,7 +66,8 @@ std::vector<DoorDischarge> door_discharge(const RunResult& result) {
   for (const LineCounts& line : result.lines) {
     DoorDischarge d;
     d.line = line.name;
-    d.times_s = crossing_times(line);
+    // The direction most pedestrians crossed in (lines are drawn either way round a door).
+    d.times_s = crossing_times(line, line.backward > line.forward ? -1 : +1);
     d.crossings = static_cast<int>(d.times_s.size());
     if (d.crossings > 0) d.first_s = d.times_s.front(), d.last_s = d.times_s.back();
     const double q = steady_flow(d.times_s);

@@ -25,7 +25,7 @@ TailDiagnostics tail_diagnostics(const RunResult& result);
 
 struct DoorDischarge {
   std::string line;
-  int crossings = 0;             // forward crossings
+  int crossings = 0;             // crossings in the direction most crossed
   double flow_p_s = 0.0;         // steady_flow() (10th–90th percentile); 0 with < 10 crossings
   double first_s = 0.0, last_s = 0.0;
   std::vector<double> times_s;   // sorted forward crossing times (cumulative count = index + 1)
