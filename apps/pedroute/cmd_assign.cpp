@@ -1,8 +1,10 @@
-// pedroute assign SCENARIO --out DIR [--group NAME] [--method M] [--init equal|shortest-97|both]
-//                 [--replications R] [--max-iterations K] [--seed S] [--threads T]
-// Travel-time user equilibrium over the routes a demand group lists (route 1 = the shortest; a
-// scenario without routes gets them from the route generator):
-// iterations_<eq|s>.csv, assignment_<eq|s>.json, and with --init both the seed's Figs. 7 and 8.
+// pedroute assign SCENARIO --out DIR [--group NAME]... [--slice S] [--method M]
+//                 [--init equal|shortest-97|both] [--replications R] [--max-iterations K] [--seed S] [--threads T]
+// Travel-time user equilibrium of every demand group with routes (or the named ones) together, each
+// group, or each group's departure-time slice, a class with its own shares (route 1 = the shortest;
+// a scenario without routes gets them from the route generator). Per start: iterations_<eq|s>.csv
+// and assignment_<eq|s>.json per class (suffixed _c<k> with several classes), gaps_<eq|s>.csv,
+// classes_<eq|s>.json; convergence.png; with one class and --init both the seed's Figs. 7 and 8.
 #include <algorithm>
 #include <filesystem>
 #include <map>
@@ -10,37 +12,42 @@
 
 #include <fmt/format.h>
 
-#include "assign/assignment.hpp"
-#include "outputs/assignment_files.hpp"
-#include "assign/simulation_costs.hpp"
+#include "assign/world_assignment.hpp"
 #include "commands.hpp"
-#include "scenario/assignment_group.hpp"
-#include "rank_output.hpp"
 #include "common/progress.hpp"
+#include "outputs/assignment_files.hpp"
+#include "outputs/class_assignment_files.hpp"
+#include "rank_output.hpp"
+#include "scenario/assignment_group.hpp"
 #include "scenario/scenario.hpp"
-#include "outputs/route_files.hpp"
 #include "scenario/scenario_routes.hpp"
-#include "sim/simulation.hpp"
 #include "sim/world.hpp"
 
 namespace pedroute::cli {
 
 void add_assign_command(CLI::App& app) {
   struct Args {
-    std::string scenario, out, group, method, init = "both";
-    int replications = 0, max_iterations = 0, threads = 0;
+    std::string scenario, out, method, init = "both";
+    std::vector<std::string> groups;
+    int replications = 0, max_iterations = 0, threads = 0, min_class = 0;
+    double slice_s = -1.0;
     std::uint64_t seed = 1;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("assign", "travel-time user-equilibrium route assignment (seed §3)");
   cmd->add_option("scenario", args->scenario, "scenario JSON file")->required();
   cmd->add_option("--out", args->out, "output directory")->required();
-  cmd->add_option("--group", args->group, "demand group to assign (default: the first with routes)");
+  cmd->add_option("--group", args->groups, "demand group to assign, repeatable (default: every group with routes)");
+  cmd->add_option("--slice", args->slice_s, "departure-time slice width in s, 0 = none (default: the scenario's)")
+      ->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--min-class-pedestrians", args->min_class,
+                  "merge slices with fewer pedestrians (default: the scenario's, 40)")
+      ->check(CLI::Range(1, 1000000));
   cmd->add_option("--method", args->method, "seed | gawron | msa | vissim (default: the scenario's)")
       ->check(CLI::IsMember(method_names()));
   cmd->add_option("--init", args->init, "equal | shortest-97 | both (both: Figs. 7 and 8)")
       ->check(CLI::IsMember({"equal", "shortest-97", "both"}));
-  cmd->add_option("--replications", args->replications, "runs averaged per iteration (default: the scenario's)")
+  cmd->add_option("--replications", args->replications, "runs pooled per iteration (default: the scenario's)")
       ->check(CLI::Range(1, 10000));
   cmd->add_option("--max-iterations", args->max_iterations, "iteration limit (default: the scenario's)")
       ->check(CLI::Range(1, 100000));
@@ -54,45 +61,64 @@ void add_assign_command(CLI::App& app) {
       fmt::print("the scenario lists no routes: generated {} (as `pedroute routes` does)\n", generated.routes.routes.size());
       scenario = std::move(generated.scenario);
     }
-    const AssignmentGroup job = assignment_group(scenario, args->group, args->scenario);
-    const int group = job.index;
+    WorldAssignmentOptions options;
+    for (const AssignmentGroup& g : assignment_groups(scenario, args->groups, args->scenario))
+      options.groups.push_back(g.index);
 
     AssignmentSettings settings = scenario.assignment;
     if (!args->method.empty()) settings.method = *method_from_name(args->method);
     if (args->replications > 0) settings.replications = args->replications;
     if (args->max_iterations > 0) settings.max_iterations = args->max_iterations;
-    const std::vector<std::string>& names = job.route_names;
-    const int n_routes = static_cast<int>(names.size());
-    const int total = job.total;
+    if (args->slice_s >= 0.0) settings.slice_s = args->slice_s;
+    if (args->min_class > 0) settings.min_class_pedestrians = args->min_class;
 
     const World world = build_world(std::move(scenario));
-    const RunFunction run = simulation_run_function(world, group, RunOptions{});
+    const std::vector<DemandGroup>& demand = world.input.demand;
     const RankOutput rank_out(args->out);  // rank 0 writes; other MPI ranks write to scratch
     const std::filesystem::path& out = rank_out.path();
-    std::map<std::string, AssignmentResult> results;
+    std::map<std::string, WorldAssignment> results;
     const std::vector<std::string> inits =
         args->init == "both" ? std::vector<std::string>{"equal", "shortest-97"} : std::vector<std::string>{args->init};
     for (const std::string& init : inits) {
       settings.init = init;
       const std::string tag = init == "equal" ? "eq" : "s";
       Progress progress(fmt::format("assign ({}, {})", method_name(settings.method), tag), settings.max_iterations);
-      const AssignmentResult res =
-          assign(settings, total, n_routes, initial_shares(init, n_routes), run, args->seed, args->threads,
-                 [&](const IterationRecord& it) {
-                   progress.update(it.iteration, fmt::format("gap {:.4f}, spread {:.1f} s", it.relative_gap, it.spread_s));
-                 });
+      WorldAssignment a = assign_world(world, settings, options, args->seed, args->threads, [&](const ClassIterationRecord& it) {
+        progress.update(it.iteration, fmt::format("gap {:.4f}", it.relative_gap));
+      });
       progress.finish();
-      write_iterations_csv(out / fmt::format("iterations_{}.csv", tag), res);
-      write_assignment_json(out / fmt::format("assignment_{}.json", tag), res, names);
-      fmt::print("{} ({}): {} after {} iterations ({} runs); shares", method_name(res.method), tag,
-                 res.converged ? "converged" : "stopped", res.iterations.size(), res.iterations.back().runs);
-      for (int r = 0; r < n_routes; ++r) fmt::print(" {}={:.3f}", names[r], res.final_shares[r]);
-      fmt::print("; overall mean {:.1f} s, relative gap {:.4f}\n", res.iterations.back().overall_mean_s,
-                 res.iterations.back().relative_gap);
-      results.emplace(tag, res);
+      write_class_assignment_files(out, tag, a, demand);
+      const ClassAssignmentResult& res = a.result;
+      const std::vector<ClassLabel> labels = class_labels(a.classes, demand);
+      const ClassIterationRecord& last = res.iterations.back();
+      fmt::print("{} ({}): {} after {} iterations ({} runs)", method_name(res.method), tag,
+                 res.converged ? "converged" : "stopped", res.iterations.size(), last.runs);
+      if (labels.size() > 1) {
+        fmt::print(", {} classes; relative gap {:.4f}, overall mean {:.1f} s\n", labels.size(), last.relative_gap,
+                   last.overall_mean_s);
+      }
+      for (std::size_t c = 0; c < labels.size(); ++c) {
+        const IterationRecord& it = last.classes[c];
+        if (labels.size() > 1)
+          fmt::print("  {} ({}, {} pedestrians{}):", labels[c].key, labels[c].group, a.classes.list[c].pedestrians,
+                     std::isfinite(labels[c].start_s) ? fmt::format(", [{:g}, {:g}) s", labels[c].start_s, labels[c].end_s) : "");
+        else
+          fmt::print(";");
+        fmt::print(" shares");
+        for (std::size_t r = 0; r < labels[c].route_names.size(); ++r)
+          fmt::print(" {}={:.3f}", labels[c].route_names[r], res.final_shares[c][r]);
+        fmt::print("; overall mean {:.1f} s, relative gap {:.4f}\n", it.overall_mean_s, it.relative_gap);
+      }
+      results.emplace(tag, std::move(a));
     }
-    if (results.size() == 2) {
-      render_assignment_figures(out / "fig7.png", out / "fig8.png", results.at("eq"), results.at("s"), names);
+    std::vector<ConvergencePanel> panels;
+    for (const std::string& tag : {std::string("eq"), std::string("s")})
+      if (results.count(tag)) panels.push_back({&results.at(tag), tag == "eq" ? "from equal shares (eq)" : "from 97 % on route 1 (s)"});
+    render_convergence_figure(out / "convergence.png", panels, demand);
+    fmt::print("wrote {}/convergence.png\n", out.string());
+    if (results.size() == 2 && results.at("eq").classes.list.size() == 1) {
+      const AssignmentResult eq = results.at("eq").result.class_result(0), s = results.at("s").result.class_result(0);
+      render_assignment_figures(out / "fig7.png", out / "fig8.png", eq, s, class_labels(results.at("eq").classes, demand)[0].route_names);
       fmt::print("wrote {}/fig7.png, fig8.png\n", out.string());
     }
   });

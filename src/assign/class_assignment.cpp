@@ -70,12 +70,12 @@ double gap_of(const std::vector<IterationRecord>& classes, const std::vector<int
     counts.push_back(classes[c].counts);
     times.push_back(classes[c].mean_travel_time_s);
   }
-  return relative_gap(counts, times);
+  return classes_relative_gap(counts, times);
 }
 
 }  // namespace
 
-double relative_gap(const std::vector<std::vector<int>>& counts, const std::vector<std::vector<double>>& times) {
+double classes_relative_gap(const std::vector<std::vector<int>>& counts, const std::vector<std::vector<double>>& times) {
   double excess = 0.0, total = 0.0;
   bool any = false;
   for (std::size_t c = 0; c < counts.size(); ++c) {

@@ -60,7 +60,7 @@ struct ClassAssignmentResult {
 using ClassProgressCallback = std::function<void(const ClassIterationRecord&)>;
 
 // Relative gap of several classes together: Σ f_r (t_r − t_min) / Σ f_r t_r with t_min per class.
-double relative_gap(const std::vector<std::vector<int>>& counts, const std::vector<std::vector<double>>& times);
+double classes_relative_gap(const std::vector<std::vector<int>>& counts, const std::vector<std::vector<double>>& times);
 
 // Stops when every class meets the method's rule (seed: spread ≤ spread_tolerance_s; the others:
 // gap ≤ gap_tolerance in consecutive iterations), or at max_iterations. threads ≤ 0: all cores.

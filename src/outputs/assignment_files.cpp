@@ -7,20 +7,12 @@
 
 #include "common/csv.hpp"
 #include "common/files.hpp"
+#include "outputs/json_numbers.hpp"
 #include "render/figures.hpp"
 
 namespace pedroute {
 
 namespace {
-
-
-nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
-
-nlohmann::json numbers(const std::vector<double>& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (double x : v) a.push_back(number_or_null(x));
-  return a;
-}
 
 int route_count(const AssignmentResult& result) {
   return result.iterations.empty() ? static_cast<int>(result.final_shares.size())

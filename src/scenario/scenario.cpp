@@ -540,7 +540,8 @@ RouteGeneratorSettings parse_routes(const Parser& P, const json& j, const std::s
 }
 
 AssignmentSettings parse_assignment(const Parser& P, const json& j, const std::string& ptr) {
-  P.object(j, ptr, {"method", "init", "replications", "max_iterations", "spread_tolerance_s", "gap_tolerance"});
+  P.object(j, ptr, {"method", "init", "replications", "max_iterations", "spread_tolerance_s", "gap_tolerance",
+                    "slice_s", "min_class_pedestrians"});
   AssignmentSettings a;
   if (j.contains("method")) {
     a.method = *method_from_name(P.choice(j["method"], join(ptr, "method"), method_names()));
@@ -550,6 +551,8 @@ AssignmentSettings parse_assignment(const Parser& P, const json& j, const std::s
   P.opt(j, ptr, "max_iterations", a.max_iterations, kNonNegative);
   P.opt(j, ptr, "spread_tolerance_s", a.spread_tolerance_s, kNonNegative);
   P.opt(j, ptr, "gap_tolerance", a.gap_tolerance, kNonNegative);
+  P.opt(j, ptr, "slice_s", a.slice_s, kNonNegative);
+  P.opt(j, ptr, "min_class_pedestrians", a.min_class_pedestrians, {1.0, 1000000.0});
   return a;
 }
 
@@ -878,7 +881,9 @@ std::string scenario_to_json(const Scenario& s) {
                             {"replications", s.assignment.replications},
                             {"max_iterations", s.assignment.max_iterations},
                             {"spread_tolerance_s", s.assignment.spread_tolerance_s},
-                            {"gap_tolerance", s.assignment.gap_tolerance}};
+                            {"gap_tolerance", s.assignment.gap_tolerance},
+                            {"slice_s", s.assignment.slice_s},
+                            {"min_class_pedestrians", s.assignment.min_class_pedestrians}};
   const DynamicPotentialSettings& dp = s.dynamic_potential;
   root["dynamic_potential"] = json{{"enabled", dp.enabled}, {"g", dp.g}, {"h", dp.h}, {"impact_percent", dp.impact_percent},
                                    {"interval_s", dp.interval_s}, {"cell_size", dp.cell_size},
