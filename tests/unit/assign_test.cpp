@@ -490,5 +490,43 @@ TEST(CliAssign, WritesBothInitialConditionsAndFigures) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(CliAssign, SlicedFlowAndSeveralGroupsWritePerClassFiles) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pedroute_cli_classes_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  auto scenario = nlohmann::json::parse(kTwoCorridors);
+  auto flow = scenario["demand"][0];
+  flow.erase("count");
+  flow["name"] = "inflow";
+  flow["flow"] = {{{"start_s", 0}, {"end_s", 30}, {"per_hour", 3600}}};  // 30 pedestrians over 30 s
+  scenario["demand"].push_back(flow);
+  write_file_atomically(dir / "two.json", scenario.dump());
+  // 10 s slices hold 10 each: with a minimum of 10 the flow is three classes.
+  ASSERT_EQ(run_cli("assign " + (dir / "two.json").string() + " --slice 10 --min-class-pedestrians 10 --init equal "
+                    "--max-iterations 2 --replications 1 --threads 1 --out " + (dir / "out").string()),
+            0);
+  const auto j = nlohmann::json::parse(read_file(dir / "out" / "classes_eq.json"));
+  ASSERT_EQ(j["classes"].size(), 4u);  // the crowd (all at t = 0) and three slices of the flow
+  EXPECT_EQ(j["classes"][0]["group"], "crowd");
+  EXPECT_EQ(j["classes"][3]["start_s"], 20.0);
+  EXPECT_EQ(j["classes"][3]["pedestrians"], 10);
+  EXPECT_EQ(j["groups"].size(), 2u);
+  for (const char* f : {"iterations_eq_c1.csv", "assignment_eq_c4.json", "gaps_eq.csv", "convergence.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / f)) << f;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "fig7.png"));  // Figs. 7 and 8: one class only
+  const std::string gaps = read_file(dir / "out" / "gaps_eq.csv");
+  EXPECT_EQ(gaps.substr(0, gaps.find('\n')),
+            "iteration,runs,relative_gap,overall_mean_s,mean_global_s,last_arrival_s,gap_g1,gap_g2,gap_c1,gap_c2,gap_c3,gap_c4");
+  // One named group, default minimum (40): the 30 of the flow stay one class.
+  ASSERT_EQ(run_cli("assign " + (dir / "two.json").string() + " --group inflow --slice 10 --init equal "
+                    "--max-iterations 1 --replications 1 --threads 1 --out " + (dir / "one").string()),
+            0);
+  const auto one = nlohmann::json::parse(read_file(dir / "one" / "assignment_eq.json"));
+  EXPECT_EQ(one["total_pedestrians"], 30);
+  // A group that is not there: exit status 2, nothing written.
+  EXPECT_EQ(run_cli("assign " + (dir / "two.json").string() + " --group nobody --out " + (dir / "bad").string()), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad" / "classes_eq.json"));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace pedroute
