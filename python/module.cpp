@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "assign/assignment.hpp"
+#include "common/files.hpp"
 #include "assign/simulation_costs.hpp"
 #include "field/distance_field.hpp"
 #include "field/grid.hpp"
@@ -22,51 +23,17 @@
 #include "scenario/scenario.hpp"
 #include "routes/route_generator.hpp"
 #include "outputs/route_files.hpp"
-#include "outputs/trajectory_writer.hpp"
 #include "scenario/scenario_routes.hpp"
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
 
+#include "run_result.hpp"
+
 namespace py = pybind11;
 using namespace pedroute;
+using namespace pedroute::python;
 
 namespace {
-
-// Raised from FrameRecorder when Python has a pending signal (Ctrl-C): unwinds the run.
-struct Interrupted : std::runtime_error {
-  Interrupted() : std::runtime_error("interrupted") {}
-};
-
-// One row of the trajectory array (frame, time, id, x, y, vx, vy), as trajectories.csv has them.
-struct TrajectoryRow {
-  std::int64_t frame;
-  double time;
-  std::int64_t id;
-  double x, y, vx, vy;
-};
-
-// Records the frames a TrajectoryWriter at `fps` would write (every round(1/(fps·dt)) steps, frame
-// numbers counted at that rate), and gives Python a chance every frame: pending signals, a callback.
-class FrameRecorder final : public FrameSink {
- public:
-  FrameRecorder(double fps, double dt, py::object callback, long callback_every)
-      : every_(frame_stride(fps, dt)), callback_(std::move(callback)), callback_every_(callback_every) {}
-  bool wants(long step) const override { return step >= 0 && step % every_ == 0; }
-  void write(const AgentsView& a) override {
-    const long frame = a.frame / every_;
-    for (std::size_t k = 0; k < a.size(); ++k)
-      rows.push_back({frame, a.time_s, a.id[k], a.position[k].x, a.position[k].y, a.velocity[k].x, a.velocity[k].y});
-    py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-    if (!callback_.is_none() && callback_every_ > 0 && frame % callback_every_ == 0) callback_(frame, a.time_s, a.size());
-  }
-  std::vector<TrajectoryRow> rows;
-
- private:
-  long every_;
-  py::object callback_;
-  long callback_every_;
-};
 
 py::object json_loads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
 std::string json_dumps(const py::object& o) { return py::module_::import("json").attr("dumps")(o).cast<std::string>(); }
@@ -150,11 +117,12 @@ Scenario with_routes_py(const Scenario& scenario) {
   return with_routes_py_nogil(scenario);
 }
 
-py::dict simulate_py(const Scenario& scenario, std::uint64_t seed, bool dynamic_potential, int threads, double fps,
-                     py::object callback, long callback_every) {
+RunResultPy simulate_py(const Scenario& scenario, std::uint64_t seed, bool dynamic_potential, int threads, double fps,
+                        py::object callback, long callback_every) {
+  const double dt = scenario.model.time_step_s;
+  FrameRecorder recorder(fps > 0.0 ? fps : scenario.output.fps, dt, std::move(callback), callback_every);
   RunResult result;
-  const double rate = fps > 0.0 ? fps : scenario.output.fps;
-  FrameRecorder recorder(rate, scenario.model.time_step_s, std::move(callback), callback_every);
+  std::string wkt;
   {
     py::gil_scoped_release release;
     const World world = build_world(scenario);
@@ -164,37 +132,9 @@ py::dict simulate_py(const Scenario& scenario, std::uint64_t seed, bool dynamic_
     options.dynamic_potential = dynamic_potential;
     options.trajectories = &recorder;
     result = simulate(world, options);
+    wkt = walkable_wkt(world.input.geometry);  // what `pedroute simulate` stores in its trajectory file
   }
-  // Trajectories: one structured array, rows in (frame, id) order as the SQLite file's index.
-  std::stable_sort(recorder.rows.begin(), recorder.rows.end(),
-                   [](const TrajectoryRow& a, const TrajectoryRow& b) { return a.frame != b.frame ? a.frame < b.frame : a.id < b.id; });
-  py::array_t<TrajectoryRow> traj(static_cast<py::ssize_t>(recorder.rows.size()));
-  if (!recorder.rows.empty()) std::memcpy(traj.mutable_data(), recorder.rows.data(), recorder.rows.size() * sizeof(TrajectoryRow));
-  py::list peds;
-  for (const PedestrianRecord& p : result.pedestrians) {
-    py::dict d;
-    d["id"] = p.id, d["group"] = p.group, d["type"] = p.type, d["route"] = p.route, d["v0"] = p.v0;
-    d["radius"] = p.radius, d["created_s"] = p.created_s, d["premovement_s"] = p.premovement_s;
-    d["measurement_entry_s"] = p.measurement_entry_s, d["arrival_s"] = p.arrival_s;
-    peds.append(d);
-  }
-  py::dict summary;
-  summary["seed"] = seed;
-  summary["created"] = result.pedestrians.size();
-  summary["present_at_end"] = result.present_at_end;
-  summary["timed_out"] = result.timed_out;
-  summary["end_time_s"] = result.end_time_s;
-  summary["mean_travel_time_s"] = result.mean_travel_time_s();
-  summary["last_arrival_s"] = result.last_arrival_s();
-  py::dict lines;
-  for (const LineCounts& l : result.lines) lines[py::str(l.name)] = py::make_tuple(l.forward, l.backward);
-  summary["lines"] = lines;
-  py::dict out;
-  out["summary"] = summary;
-  out["trajectories"] = traj;
-  out["fps"] = 1.0 / (static_cast<double>(frame_stride(rate, scenario.model.time_step_s)) * scenario.model.time_step_s);
-  out["pedestrians"] = peds;
-  return out;
+  return RunResultPy(result, recorder, seed, std::move(wkt), dt);
 }
 
 // `pedroute assign` for one demand group: iterations as arrays (one row per iteration).
@@ -262,8 +202,32 @@ PYBIND11_MODULE(pedroute, m) {
       py::object err = py::reinterpret_borrow<py::object>(scenario_error.ptr())(e.what());
       err.attr("file") = e.file(), err.attr("pointer") = e.pointer(), err.attr("reason") = e.reason();
       PyErr_SetObject(scenario_error.ptr(), err.ptr());
+    } catch (const FileError& e) {  // a file that cannot be written: OSError with the path, as open() raises
+      py::object err = py::reinterpret_borrow<py::object>(PyExc_OSError)(e.what());
+      err.attr("filename") = e.path().string();
+      PyErr_SetObject(PyExc_OSError, err.ptr());
     }
   });
+
+  py::class_<RunResultPy>(m, "RunResult",
+                          "One run: .summary (dict), .trajectories (read-only structured array frame, time, id, x, y, "
+                          "vx, vy in (frame, id) order), .fps, .pedestrians (list of dicts); also readable as "
+                          "r['summary'], ... . to_sqlite(path) writes the CLI's trajectories.sqlite.")
+      .def_property_readonly("summary", [](const RunResultPy& r) { return r.summary; })
+      .def_property_readonly("trajectories", [](const RunResultPy& r) { return r.trajectories; })
+      .def_property_readonly("fps", [](const RunResultPy& r) { return r.fps; }, "The frame rate recorded (1 / (stride · dt)).")
+      .def_property_readonly("pedestrians", [](const RunResultPy& r) { return r.pedestrians; })
+      .def("__getitem__", &RunResultPy::item, py::arg("key"))
+      .def("__contains__", [](const RunResultPy&, const std::string& key) {
+        const std::vector<std::string> keys = RunResultPy::keys();
+        return std::find(keys.begin(), keys.end(), key) != keys.end();
+      })
+      .def("keys", [](const RunResultPy&) { return RunResultPy::keys(); })
+      .def("__iter__", [](const RunResultPy&) { return py::iter(py::cast(RunResultPy::keys())); })
+      .def("__len__", [](const RunResultPy&) { return RunResultPy::keys().size(); })
+      .def("to_sqlite", &RunResultPy::to_sqlite, py::arg("path"),
+           "Writes the trajectories as `pedroute simulate` writes trajectories.sqlite (JuPedSim layout, read by "
+           "PedPy; the same writer, frames and row order, so the same bytes). OSError if it cannot be written.");
 
   py::class_<Scenario>(m, "Scenario", "A validated scenario (docs/scenario-format.md).")
       .def_static("load", [](const std::string& path) { return load_scenario(path); }, py::arg("path"),
@@ -298,7 +262,7 @@ PYBIND11_MODULE(pedroute, m) {
         "relative_gap, spread_s, overall_mean_s, plus routes, method, converged, stop_reason, final_shares.");
   m.def("simulate", &simulate_py, py::arg("scenario"), py::arg("seed") = 1, py::arg("dynamic_potential") = false,
         py::arg("threads") = 1, py::arg("fps") = 0.0, py::arg("callback") = py::none(), py::arg("callback_every") = 0,
-        "One run. Returns {'summary': dict, 'trajectories': structured array (frame, time, id, x, y, vx, vy) at "
-        "the scenario's output fps (or `fps`), 'fps', 'pedestrians': list of dicts}. callback(frame, time_s, present) "
-        "is called every `callback_every` output frames; Ctrl-C interrupts the run.");
+        "One run, as a RunResult: summary (dict), trajectories (structured array frame, time, id, x, y, vx, vy) at "
+        "the scenario's output fps (or `fps`), fps, pedestrians (list of dicts), to_sqlite(path). "
+        "callback(frame, time_s, present) is called every `callback_every` output frames; Ctrl-C interrupts the run.");
 }

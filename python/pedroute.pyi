@@ -1,5 +1,5 @@
 """Type stubs for the pedroute module (python/module.cpp, docs/python.md)."""
-from typing import Any, Callable, Optional
+from typing import Any, Callable, Iterator, Optional
 
 import numpy as np
 import numpy.typing as npt
@@ -22,6 +22,25 @@ class Scenario:
     @property
     def areas(self) -> list[str]: ...
 
+class RunResult:
+    """One run. Also readable as the first cut's dict: r["summary"], r["trajectories"], r["fps"], r["pedestrians"]."""
+    @property
+    def summary(self) -> dict[str, Any]: ...
+    @property
+    def trajectories(self) -> npt.NDArray[np.void]:
+        """Read-only structured array (frame, time, id, x, y, vx, vy), rows in (frame, id) order."""
+    @property
+    def fps(self) -> float: ...
+    @property
+    def pedestrians(self) -> list[dict[str, Any]]: ...
+    def __getitem__(self, key: str) -> Any: ...
+    def __contains__(self, key: str) -> bool: ...
+    def __iter__(self) -> Iterator[str]: ...
+    def __len__(self) -> int: ...
+    def keys(self) -> list[str]: ...
+    def to_sqlite(self, path: str) -> None:
+        """Writes trajectories.sqlite as `pedroute simulate` does (JuPedSim layout, PedPy reads it): the same bytes."""
+
 def distance_field(scenario: Scenario, target: str, wall_penalty: bool = True, order: int = 2) -> dict[str, Any]:
     """{'values': (ny, nx) float array, 'walkable': (ny, nx) bool array, 'grid': {x0, y0, cell_size, nx, ny}, 'target': str}"""
 
@@ -38,8 +57,7 @@ def simulate(
     fps: float = 0.0,
     callback: Optional[Callable[[int, float, int], None]] = None,
     callback_every: int = 0,
-) -> dict[str, Any]:
-    """{'summary': dict, 'trajectories': structured array (frame, time, id, x, y, vx, vy), 'fps': float, 'pedestrians': list[dict]}"""
+) -> RunResult: ...
 
 def assign(
     scenario: Scenario,

@@ -80,10 +80,17 @@ def test_routes_have_areas_as_wkt_and_arrays():
     assert len(with_routes.to_dict()["demand"][0]["routes"]) == len(routes)
 
 
-def test_simulate_trajectories_equal_the_cli_sqlite_bit_for_bit(tmp_path):
-    out = tmp_path / "cli"
+@pytest.fixture(scope="module")
+def cli_bottleneck_run(tmp_path_factory):
+    """`pedroute simulate` of the bottleneck at seed 3 (the CLI's own files, the reference)."""
+    out = tmp_path_factory.mktemp("cli") / "bottleneck-seed3"
     subprocess.run([BIN, "simulate", str(BOTTLENECK), "--seed", "3", "--out", str(out)], check=True,
                    stdout=subprocess.DEVNULL)
+    return out
+
+
+def test_simulate_trajectories_equal_the_cli_sqlite_bit_for_bit(cli_bottleneck_run):
+    out = cli_bottleneck_run
     con = sqlite3.connect(out / "trajectories.sqlite")
     rows = np.array(con.execute("SELECT frame, id, pos_x, pos_y FROM trajectory_data ORDER BY frame, id").fetchall())
     r = pedroute.simulate(pedroute.Scenario.load(str(BOTTLENECK)), seed=3)
@@ -97,6 +104,47 @@ def test_simulate_trajectories_equal_the_cli_sqlite_bit_for_bit(tmp_path):
     summary = json.loads((out / "summary.json").read_text())
     assert r["summary"]["last_arrival_s"] == summary["last_arrival_s"]
     assert r["summary"]["created"] == len(r["pedestrians"])
+
+
+def test_to_sqlite_writes_the_cli_trajectory_file_byte_for_byte(cli_bottleneck_run, tmp_path):
+    r = pedroute.simulate(pedroute.Scenario.load(str(BOTTLENECK)), seed=3)
+    path = tmp_path / "from-python.sqlite"
+    r.to_sqlite(str(path))
+    reference = cli_bottleneck_run / "trajectories.sqlite"
+    # Row for row, in the order stored, every column (positions, orientations) exact.
+    tables = ("trajectory_data", "metadata", "geometry", "frame_data")
+    mine, cli = sqlite3.connect(path), sqlite3.connect(reference)
+    for table in tables:
+        assert mine.execute(f"SELECT * FROM {table} ORDER BY rowid").fetchall() == \
+            cli.execute(f"SELECT * FROM {table} ORDER BY rowid").fetchall(), table
+    assert mine.execute("SELECT sql FROM sqlite_master ORDER BY name").fetchall() == \
+        cli.execute("SELECT sql FROM sqlite_master ORDER BY name").fetchall()
+    # The same writer on the same frames: the same bytes, so the JuPedSim layout that
+    # tests/unit/outputs_test.cpp checks on the writer is this file's too.
+    assert path.read_bytes() == reference.read_bytes()
+    # What PedPy's loaders read: positions by (frame, id), the fps, the walkable area of every frame.
+    rows = np.array(mine.execute("SELECT frame, id, pos_x AS x, pos_y AS y FROM trajectory_data ORDER BY frame, id").fetchall())
+    t = r.trajectories
+    assert np.array_equal(rows[:, 2], t["x"]) and np.array_equal(rows[:, 3], t["y"])
+    assert float(dict(mine.execute("SELECT key, value FROM metadata").fetchall())["fps"]) == pytest.approx(r.fps)
+    wkt = mine.execute("SELECT DISTINCT wkt FROM frame_data JOIN geometry ON geometry_hash = hash").fetchall()
+    assert wkt == [(pedroute.Scenario.load(str(BOTTLENECK)).walkable_wkt(),)]
+    with pytest.raises(ValueError):
+        t["x"][0] = 0.0  # read-only: to_sqlite() writes what the run recorded
+    (tmp_path / "a-file").write_text("")
+    with pytest.raises(OSError) as e:
+        r.to_sqlite(str(tmp_path / "a-file" / "t.sqlite"))
+    assert e.value.filename.startswith(str(tmp_path / "a-file"))
+
+
+def test_run_result_reads_like_the_first_cuts_dict():
+    r = pedroute.simulate(pedroute.Scenario.load(str(CORRIDOR)), seed=1)
+    assert list(r.keys()) == ["summary", "trajectories", "fps", "pedestrians"] == list(r)
+    assert "summary" in r and "nothing" not in r
+    assert r["summary"] is not None and r["summary"] == r.summary and r["fps"] == r.fps
+    assert r["trajectories"] is r.trajectories
+    with pytest.raises(KeyError):
+        r["nothing"]
 
 
 def test_the_gil_is_released_while_cpp_runs():
