@@ -33,7 +33,7 @@ pedroute_module(sim DEPENDS dynamic model field)
 pedroute_module(assign DEPENDS sim distributed)
 pedroute_module(scenario DEPENDS assign routes sim PRIVATE_LIBS nlohmann_json::nlohmann_json)
 pedroute_module(outputs DEPENDS scenario render PRIVATE_LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
-pedroute_module(view DEPENDS outputs PRIVATE_LIBS Boost::headers nlohmann_json::nlohmann_json SQLite::SQLite3)
+pedroute_module(view DEPENDS outputs PRIVATE_LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
 pedroute_module(study DEPENDS outputs view PRIVATE_LIBS nlohmann_json::nlohmann_json)
 # The paper's case study (Roca et al. 2014): its reconstructed scenario and the calibration of its doors
 # (cases/roca2014/ holds its scenario and study configuration).

@@ -24,6 +24,7 @@
 #include "routes/route_generator.hpp"
 #include "outputs/route_files.hpp"
 #include "scenario/scenario_routes.hpp"
+#include "scenario/scenario_wkt.hpp"
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
 
@@ -188,6 +189,36 @@ py::dict assign_py(const Scenario& input, const std::string& method, const std::
   return out;
 }
 
+// A WKT text, or anything with a `.wkt` (a shapely geometry).
+std::string wkt_text(const py::handle& geometry) {
+  if (py::isinstance<py::str>(geometry)) return geometry.cast<std::string>();
+  if (py::hasattr(geometry, "wkt")) return geometry.attr("wkt").cast<std::string>();
+  throw py::type_error("expected WKT text or a geometry with .wkt, got " + py::repr(geometry).cast<std::string>());
+}
+
+// Scenario.from_wkt: areas {name: (kind, wkt)}, lines {name: ((x, y), (x, y))}, the other sections as
+// the scenario file's keys (demand=[...], model={...}, name="...").
+Scenario scenario_from_wkt_py(const py::handle& walkable, const py::dict& areas, const py::list& obstacles,
+                              const py::dict& lines, const py::kwargs& sections) {
+  WktGeometry g;
+  g.walkable = wkt_text(walkable);
+  for (const py::handle o : obstacles) g.obstacles.push_back(wkt_text(o));
+  for (const auto& [name, value] : areas) {
+    const auto kind_and_shape = value.cast<py::sequence>();
+    if (kind_and_shape.size() != 2)
+      throw py::type_error("areas: expected {name: (kind, wkt)}, got " + py::repr(value).cast<std::string>());
+    g.areas.push_back({.name = name.cast<std::string>(), .kind = kind_and_shape[0].cast<std::string>(),
+                       .wkt = wkt_text(kind_and_shape[1])});
+  }
+  for (const auto& [name, ends] : lines) {
+    const auto [a, b] = ends.cast<std::pair<std::pair<double, double>, std::pair<double, double>>>();
+    g.lines.push_back({.name = name.cast<std::string>(), .segment = {{a.first, a.second}, {b.first, b.second}}});
+  }
+  const std::string text = json_dumps(sections);
+  py::gil_scoped_release release;
+  return scenario_from_wkt(g, text, "<wkt>");
+}
+
 }  // namespace
 
 PYBIND11_MODULE(pedroute, m) {
@@ -234,6 +265,13 @@ PYBIND11_MODULE(pedroute, m) {
                   "Reads, parses and validates a scenario file. Raises ScenarioError (file, pointer, reason).")
       .def_static("from_dict", [](const py::object& d) { return parse_scenario(json_dumps(d), "<dict>"); }, py::arg("d"),
                   "Parses and validates a scenario given as the JSON file's dict.")
+      .def_static("from_wkt", &scenario_from_wkt_py, py::arg("walkable_wkt"), py::arg("areas") = py::dict(),
+                  py::arg("obstacles") = py::list(), py::arg("lines") = py::dict(),
+                  "A scenario from WKT (or shapely geometries): walkable_wkt a POLYGON or MULTIPOLYGON whose holes "
+                  "are obstacles, areas {name: (kind, wkt)} with kind as in the file (origin, destination, "
+                  "intermediate, measurement), obstacles [wkt], lines {name: ((x, y), (x, y))}; every other "
+                  "section as keyword arguments with the file's keys (demand=[...], model={...}, name=...). "
+                  "Parsed and validated like a file: ScenarioError with pointer and reason.")
       .def("to_dict", [](const Scenario& s) { return json_loads(scenario_to_json(s)); },
            "The scenario as the JSON file's dict (every default written out).")
       .def("validate", [](const Scenario& s) { (void)parse_scenario(scenario_to_json(s), "<scenario>"); },

@@ -14,6 +14,16 @@ class Scenario:
     def load(path: str) -> "Scenario": ...
     @staticmethod
     def from_dict(d: dict[str, Any]) -> "Scenario": ...
+    @staticmethod
+    def from_wkt(
+        walkable_wkt: str | Any,
+        areas: dict[str, tuple[str, str | Any]] = {},
+        obstacles: list[str | Any] = [],
+        lines: dict[str, tuple[tuple[float, float], tuple[float, float]]] = {},
+        **sections: Any,
+    ) -> "Scenario":
+        """Walkable POLYGON/MULTIPOLYGON (holes = obstacles), areas {name: (kind, wkt)}; WKT text or shapely
+        geometries; other sections as the scenario file's keys. Raises ScenarioError (pointer, reason)."""
     def to_dict(self) -> dict[str, Any]: ...
     def validate(self) -> None: ...
     def walkable_wkt(self) -> str: ...

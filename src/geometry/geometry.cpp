@@ -1,6 +1,7 @@
 #include "geometry/geometry.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -235,6 +236,30 @@ Polygon polygon_from_wkt(const std::string& wkt) {
   }
   bg::correct(b);
   return from_boost(b);
+}
+
+std::vector<Polygon> polygons_from_wkt(const std::string& wkt) {
+  const std::size_t start = wkt.find_first_not_of(" \t\r\n");
+  std::string type = wkt.substr(start == std::string::npos ? wkt.size() : start, 12);
+  std::transform(type.begin(), type.end(), type.begin(), [](unsigned char c) { return std::toupper(c); });
+  std::vector<Polygon> out;
+  if (type.rfind("MULTIPOLYGON", 0) == 0) {
+    BMulti b;
+    try {
+      bg::read_wkt(wkt, b);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(std::string("invalid WKT: ") + e.what());
+    }
+    bg::correct(b);
+    for (const BPolygon& p : b) out.push_back(from_boost(p));
+  } else if (type.rfind("POLYGON", 0) == 0) {
+    out.push_back(polygon_from_wkt(wkt));
+    if (out.back().outer.empty()) out.clear();
+  } else {
+    throw std::invalid_argument("invalid WKT: expected POLYGON or MULTIPOLYGON, got '" + wkt.substr(0, 40) + "'");
+  }
+  if (out.empty()) throw std::invalid_argument("invalid WKT: the geometry is empty");
+  return out;
 }
 
 std::string to_wkt(const Polygon& polygon) {

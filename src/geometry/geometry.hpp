@@ -87,6 +87,9 @@ bool segments_intersect(Vec2 p, Vec2 q, const Segment& s);
 std::string polygon_problem(const Polygon& polygon);
 // Parses "POLYGON((x y, ...), (hole...))"; throws std::invalid_argument with a reason.
 Polygon polygon_from_wkt(const std::string& wkt);
+// Parses a POLYGON or a MULTIPOLYGON (its polygons in order), as GIS tools and shapely's .wkt write
+// them; throws std::invalid_argument with a reason (also for other geometry types and empty ones).
+std::vector<Polygon> polygons_from_wkt(const std::string& wkt);
 std::string to_wkt(const Polygon& polygon);
 // WKT of the walkable region (walkable polygons minus obstacles) as a MULTIPOLYGON.
 std::string walkable_wkt(const Geometry& geometry);

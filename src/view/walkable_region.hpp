@@ -1,5 +1,5 @@
-// The walkable region as the trajectory file stores it (WKT MULTIPOLYGON: walkable polygons minus
-// obstacles, docs/outputs.md) back into polygons with holes, for drawing.
+// The geometry a player draws: the walkable region as the trajectory file stores it (WKT
+// MULTIPOLYGON: walkable polygons minus obstacles, docs/outputs.md) back into polygons with holes.
 #pragma once
 
 #include <string>
@@ -9,10 +9,8 @@
 
 namespace pedroute {
 
-// Throws std::invalid_argument with a reason if the text is not a (MULTI)POLYGON.
-std::vector<Polygon> polygons_from_wkt(const std::string& wkt);
-
-// What a player draws: the walkable region from its WKT and, when the scenario is known, its areas
+// What a player draws: the walkable region from its WKT (polygons_from_wkt, geometry.hpp; throws
+// std::invalid_argument with a reason if the text is not a (MULTI)POLYGON) and, when the scenario is known, its areas
 // and counting lines (the trajectory file stores the region only).
 Geometry playback_geometry(const std::string& walkable_wkt, const Geometry* scenario_geometry);
 

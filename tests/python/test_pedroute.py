@@ -20,6 +20,7 @@ SRC = pathlib.Path(os.environ["PEDROUTE_SOURCE_DIR"])
 BIN = os.environ["PEDROUTE_BIN"]
 CORRIDOR = SRC / "scenarios" / "corridor.json"
 BOTTLENECK = SRC / "scenarios" / "bottleneck.json"
+FIGURE1 = SRC / "scenarios" / "figure1-obstacle.json"
 
 
 def test_round_trip_dict_equals_file_defaults():
@@ -48,6 +49,63 @@ def test_errors_carry_file_pointer_and_reason(tmp_path):
     with pytest.raises(pedroute.ScenarioError) as e:
         pedroute.distance_field(pedroute.Scenario.load(str(CORRIDOR)), "nowhere")
     assert e.value.pointer == "/geometry/areas"
+
+
+class Shape:
+    """Stands for a shapely geometry: anything with a .wkt goes in as its text."""
+
+    def __init__(self, wkt):
+        self.wkt = wkt
+
+
+def test_from_wkt_simulates_as_the_equivalent_json_scenario():
+    # The seed's Figure 1 corridor as two walkable polygons, the obstacle a hole of the right one.
+    d = json.loads(FIGURE1.read_text())
+    d["geometry"]["walkable"] = [[[0, 0], [5, 0], [5, 6], [0, 6]],
+                                 {"outer": [[5, 0], [20, 0], [20, 6], [5, 6]],
+                                  "holes": [[[8, 2.5], [12, 2.5], [12, 4.5], [8, 4.5]]]}]
+    d["geometry"]["obstacles"] = []
+    reference = pedroute.Scenario.from_dict(d)
+    walkable = ("MULTIPOLYGON(((0 0, 5 0, 5 6, 0 6, 0 0)),"
+                " ((5 0, 20 0, 20 6, 5 6, 5 0), (8 2.5, 12 2.5, 12 4.5, 8 4.5, 8 2.5)))")
+    areas = {"origin": ("origin", "POLYGON((0 0, 2 0, 2 6, 0 6, 0 0))"),
+             "destination": ("destination", Shape("POLYGON((18 0, 20 0, 20 6, 18 6, 18 0))"))}
+    lines = {"gap-below": ((10, 0), (10, 2.5)), "gap-above": ((10, 4.5), (10, 6))}
+    sections = {k: v for k, v in d.items() if k != "geometry"}
+    s = pedroute.Scenario.from_wkt(Shape(walkable), areas, lines=lines, **sections)
+    assert s.areas == reference.areas and s.name == reference.name
+    assert s.walkable_wkt() == reference.walkable_wkt()
+    a, b = pedroute.simulate(reference, seed=2), pedroute.simulate(s, seed=2)
+    assert len(a.trajectories) == len(b.trajectories) > 0
+    for column in ("frame", "id", "x", "y", "vx", "vy"):
+        assert np.array_equal(a.trajectories[column], b.trajectories[column]), column
+    assert a.summary == b.summary
+    assert a.summary["lines"]["gap-below"][0] + a.summary["lines"]["gap-above"][0] == d["demand"][0]["count"]
+
+
+def test_from_wkt_errors_name_pointer_and_reason():
+    room = "POLYGON((0 0, 10 0, 10 4, 0 4, 0 0))"
+    areas = {"o": ("origin", "POLYGON((0 0, 2 0, 2 4, 0 4, 0 0))"), "d": ("destination", "POLYGON((8 0, 10 0, 10 4, 8 4, 8 0))")}
+    with pytest.raises(pedroute.ScenarioError) as e:
+        pedroute.Scenario.from_wkt("POLYGON((0 0, 10 0, 10 4", areas)
+    assert (e.value.file, e.value.pointer) == ("<wkt>", "/geometry/walkable")
+    assert e.value.reason.startswith("invalid WKT")
+    with pytest.raises(pedroute.ScenarioError) as e:
+        pedroute.Scenario.from_wkt("LINESTRING(0 0, 10 0)", areas)
+    assert "expected POLYGON or MULTIPOLYGON" in e.value.reason
+    with pytest.raises(pedroute.ScenarioError) as e:
+        pedroute.Scenario.from_wkt(room, dict(areas, d=("destinaton", areas["d"][1])))
+    assert e.value.pointer == "/geometry/areas/1/kind" and "did you mean 'destination'" in e.value.reason
+    with pytest.raises(pedroute.ScenarioError) as e:
+        pedroute.Scenario.from_wkt(room, areas, demand=[{"origin": "o", "destination": "nowhere", "count": 3}])
+    assert e.value.pointer.startswith("/demand/0/destination")
+    with pytest.raises(pedroute.ScenarioError) as e:
+        pedroute.Scenario.from_wkt(room, areas, geometry={})
+    assert e.value.pointer == "/geometry"
+    with pytest.raises(TypeError):
+        pedroute.Scenario.from_wkt(room, {"o": "origin"})
+    with pytest.raises(TypeError):
+        pedroute.Scenario.from_wkt(42, areas)
 
 
 def test_distance_field_is_the_straight_line_distance_in_a_corridor():
