@@ -29,6 +29,7 @@
 #include "sim/world.hpp"
 
 #include "run_result.hpp"
+#include "study.hpp"
 
 namespace py = pybind11;
 using namespace pedroute;
@@ -298,6 +299,13 @@ PYBIND11_MODULE(pedroute, m) {
         "Travel-time user equilibrium for one demand group (as `pedroute assign`; routes generated if none are "
         "listed). Returns iterations as arrays: shares, counts, mean_travel_time_s (iterations × routes), "
         "relative_gap, spread_s, overall_mean_s, plus routes, method, converged, stop_reason, final_shares.");
+  m.def("study", &pedroute::python::study, py::arg("scenario"), py::arg("replications") = 100, py::arg("seed") = 1,
+        py::arg("out") = py::none(), py::arg("threads") = 0, py::arg("assignment_replications") = 0,
+        "The study of `pedroute study`: routes, assignment from both starts, `replications` seeded runs per Table 1 "
+        "column (seeds seed, seed + 1, ...), density maps and the report, written to `out` (a temporary directory "
+        "when None). Returns {'table1': table1.json as a dict, 'runs': {column: {field: array}} from runs.csv, "
+        "'assignment': {'equal': ..., 'shortest-97': ...} from assignment_*.json, 'out': the directory or None}. "
+        "Ctrl-C stops it after the runs in flight (KeyboardInterrupt).");
   m.def("simulate", &simulate_py, py::arg("scenario"), py::arg("seed") = 1, py::arg("dynamic_potential") = false,
         py::arg("threads") = 1, py::arg("fps") = 0.0, py::arg("callback") = py::none(), py::arg("callback_every") = 0,
         "One run, as a RunResult: summary (dict), trajectories (structured array frame, time, id, x, y, vx, vy) at "

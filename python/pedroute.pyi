@@ -1,4 +1,5 @@
 """Type stubs for the pedroute module (python/module.cpp, docs/python.md)."""
+import os
 from typing import Any, Callable, Iterator, Optional
 
 import numpy as np
@@ -80,3 +81,14 @@ def assign(
     group: str = "",
 ) -> dict[str, Any]:
     """Iterations as arrays: shares, counts, mean_travel_time_s (iterations × routes), relative_gap, spread_s, overall_mean_s."""
+
+def study(
+    scenario: Scenario,
+    replications: int = 100,
+    seed: int = 1,
+    out: Optional[str | os.PathLike[str]] = None,
+    threads: int = 0,
+    assignment_replications: int = 0,
+) -> dict[str, Any]:
+    """`pedroute study` into `out` (temporary when None): {'table1': dict, 'runs': {column: {field: array}},
+    'assignment': {'equal': dict, 'shortest-97': dict}, 'out': str | None}. Ctrl-C raises KeyboardInterrupt."""

@@ -9,6 +9,7 @@ import resource
 import signal
 import sqlite3
 import subprocess
+import tempfile
 import threading
 
 import numpy as np
@@ -203,6 +204,58 @@ def test_run_result_reads_like_the_first_cuts_dict():
     assert r["trajectories"] is r.trajectories
     with pytest.raises(KeyError):
         r["nothing"]
+
+
+def small_study_scenario():
+    d = json.loads(FIGURE1.read_text())  # 30 pedestrians, two routes around the obstacle
+    d["output"]["density_times_s"] = [5]
+    return d, pedroute.Scenario.from_dict(d)
+
+
+def test_study_columns_satisfy_their_invariants(tmp_path):
+    d, s = small_study_scenario()
+    r = pedroute.study(s, replications=3, seed=1, out=tmp_path / "study", threads=2)
+    count = d["demand"][0]["count"]
+    table, runs = r["table1"], r["runs"]
+    assert table["runs"] == 3 and set(runs) == {"before", "equilibrium", "one_shot"} == set(table) - {"runs"}
+    for column, fields in runs.items():
+        assert list(fields["seed"]) == [1, 2, 3]
+        assert np.all(fields["created"] == count) and np.all(fields["arrived"] == count), column  # arrivals = demand
+        assert not fields["timed_out"].any()
+        # Everyone passes the obstacle once, below or above it.
+        assert np.all(fields["line_gap-below"] + fields["line_gap-above"] == count), column
+        # Table 1 is the mean and sd of the per-run values (runs.csv keeps 4 decimals).
+        t = fields["mean_travel_time_s"]
+        assert table[column]["average"]["mean"] == pytest.approx(t.mean(), abs=1e-4)
+        assert table[column]["average"]["sd"] == pytest.approx(t.std(ddof=1), abs=1e-3)
+        assert table[column]["last"]["mean"] == pytest.approx(fields["last_arrival_s"].mean(), abs=1e-4)
+        assert np.all(fields["last_arrival_s"] >= t)
+    # The equilibrium column: the equal start's assignment converged by the method's criterion (the
+    # seed's: spread of the routes' mean times), and its runs walk exactly its final counts.
+    equal, settings = r["assignment"]["equal"], s.to_dict()["assignment"]
+    assert set(r["assignment"]) == {"equal", "shortest-97"}
+    assert settings["method"] == "seed" and equal["converged"]
+    assert equal["iterations"][-1]["spread_s"] <= settings["spread_tolerance_s"]
+    eq = runs["equilibrium"]
+    for below, above in zip(eq["line_gap-below"], eq["line_gap-above"]):
+        assert sorted((below, above)) == sorted(equal["final_counts"])
+    assert r["out"] == str(tmp_path / "study") and (tmp_path / "study" / "report.html").stat().st_size > 0
+
+
+def test_study_without_out_leaves_no_files_and_ctrl_c_stops_it(tmp_path, monkeypatch):
+    _, s = small_study_scenario()
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "tmp"))
+    (tmp_path / "tmp").mkdir()
+    r = pedroute.study(s, replications=1)
+    assert r["out"] is None and r["table1"]["runs"] == 1
+    assert list((tmp_path / "tmp").iterdir()) == []
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        pedroute.study(s, replications=200, out=tmp_path / "long")
+    timer.join()
+    assert not (tmp_path / "long").exists()  # as `pedroute study`: only the stage cache is kept
+    assert [p.name for p in (tmp_path / "long.partial").iterdir()] == ["cache"]
 
 
 def test_the_gil_is_released_while_cpp_runs():

@@ -1,0 +1,148 @@
+#include "study.hpp"
+
+#include <pybind11/numpy.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <filesystem>
+#include <future>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/files.hpp"
+#include "study/study.hpp"
+
+namespace pedroute::python {
+namespace {
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+
+py::object json_file(const fs::path& path) { return py::module_::import("json").attr("loads")(read_file(path)); }
+
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+bool is_integer(const std::string& text) {
+  std::size_t used = 0;
+  try {
+    (void)std::stoll(text, &used);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return used == text.size();
+}
+
+// runs.csv as {column: {field: array}}: integer arrays where every cell is an integer, floats otherwise.
+py::dict runs_by_column(const fs::path& path) {
+  std::stringstream in(read_file(path));
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = cells(line);
+  std::map<std::string, std::vector<std::vector<std::string>>> columns;  // column → rows
+  std::vector<std::string> order;
+  while (std::getline(in, line)) {
+    std::vector<std::string> row = cells(line);
+    if (row.size() != header.size()) throw std::runtime_error(path.string() + ": a row has the wrong number of cells");
+    if (!columns.contains(row[0])) order.push_back(row[0]);
+    columns[row[0]].push_back(std::move(row));
+  }
+  py::dict out;
+  for (const std::string& name : order) {
+    const auto& rows = columns[name];
+    py::dict fields;
+    for (std::size_t f = 1; f < header.size(); ++f) {
+      const bool integers = std::all_of(rows.begin(), rows.end(), [&](const auto& r) { return is_integer(r[f]); });
+      if (integers) {
+        py::array_t<std::int64_t> a(static_cast<py::ssize_t>(rows.size()));
+        for (std::size_t k = 0; k < rows.size(); ++k) a.mutable_at(k) = std::stoll(rows[k][f]);
+        fields[py::str(header[f])] = a;
+      } else {
+        py::array_t<double> a(static_cast<py::ssize_t>(rows.size()));
+        for (std::size_t k = 0; k < rows.size(); ++k) a.mutable_at(k) = std::stod(rows[k][f]);
+        fields[py::str(header[f])] = a;
+      }
+    }
+    out[py::str(name)] = fields;
+  }
+  return out;
+}
+
+// run_study in a worker while this (the main) thread watches for Ctrl-C every 0.1 s.
+void run_interruptibly(const Scenario& scenario, StudyOptions options) {
+  std::atomic<bool> stop{false};
+  options.stop = &stop;
+  std::optional<py::error_already_set> interrupted;
+  {
+    py::gil_scoped_release release;
+    std::future<void> done = std::async(std::launch::async, [&] { run_study(scenario, options); });
+    while (done.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready) {
+      py::gil_scoped_acquire gil;
+      if (!interrupted && PyErr_CheckSignals() != 0) {
+        interrupted.emplace();  // takes the KeyboardInterrupt until the study has stopped
+        stop = true;
+      }
+    }
+    if (!interrupted) {
+      done.get();  // rethrows the study's own error
+      return;
+    }
+    try {
+      done.get();
+    } catch (const StudyInterrupted&) {
+    }
+  }
+  throw *interrupted;
+}
+
+}  // namespace
+
+py::dict study(const Scenario& scenario, int replications, std::uint64_t seed, const py::object& out, int threads,
+               int assignment_replications) {
+  if (replications < 1) throw py::value_error("study: replications must be >= 1");
+  const bool temporary = out.is_none();
+  const fs::path dir = temporary ? fs::path(py::module_::import("tempfile").attr("mkdtemp")().cast<std::string>()) / "study"
+                                 : fs::path(py::str(out).cast<std::string>());
+  StudyOptions options;
+  options.out = dir;
+  options.runs = replications;
+  options.seed = seed;
+  options.threads = threads;
+  options.assignment_replications = assignment_replications;
+  options.resume = !temporary;  // as `pedroute study`: a call after Ctrl-C resumes the finished stages
+  auto remove_temporary = [&] {
+    if (temporary) py::module_::import("shutil").attr("rmtree")(dir.parent_path().string(), true);
+  };
+  py::dict result;
+  try {
+    run_interruptibly(scenario, options);
+    result["table1"] = json_file(dir / "table1.json");
+    result["runs"] = runs_by_column(dir / "runs.csv");
+    std::vector<std::string> starts;  // assignment_<start>.json
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      const std::string name = entry.path().filename().string();
+      if (name.starts_with("assignment_") && name.ends_with(".json")) starts.push_back(name.substr(11, name.size() - 16));
+    }
+    std::sort(starts.begin(), starts.end());
+    py::dict assignment;
+    for (const std::string& start : starts) assignment[py::str(start)] = json_file(dir / ("assignment_" + start + ".json"));
+    result["assignment"] = assignment;
+    result["out"] = temporary ? py::none() : py::object(py::str(dir.string()));
+  } catch (...) {
+    remove_temporary();
+    throw;
+  }
+  remove_temporary();
+  return result;
+}
+
+}  // namespace pedroute::python
