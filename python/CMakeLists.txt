@@ -2,7 +2,7 @@
 # python3-numpy): `make python`, then PYTHONPATH=build/release/python.
 find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(pedroute_python MODULE ${CMAKE_CURRENT_SOURCE_DIR}/module.cpp ${CMAKE_CURRENT_SOURCE_DIR}/run_result.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/study.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/simulation.cpp ${CMAKE_CURRENT_SOURCE_DIR}/study.cpp)
 set_target_properties(pedroute_python PROPERTIES OUTPUT_NAME pedroute LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(pedroute_python PRIVATE pedroute_lib)
 # pybind11's own headers trip -Wpedantic on GCC 12 in places; they are system headers here.

@@ -29,6 +29,7 @@
 #include "sim/world.hpp"
 
 #include "run_result.hpp"
+#include "simulation.hpp"
 #include "study.hpp"
 
 namespace py = pybind11;
@@ -234,6 +235,11 @@ PYBIND11_MODULE(pedroute, m) {
       py::object err = py::reinterpret_borrow<py::object>(scenario_error.ptr())(e.what());
       err.attr("file") = e.file(), err.attr("pointer") = e.pointer(), err.attr("reason") = e.reason();
       PyErr_SetObject(scenario_error.ptr(), err.ptr());
+    } catch (const PlacementError& e) {  // a crowd that does not fit its origin: as the CLI reports it
+      py::object err = py::reinterpret_borrow<py::object>(scenario_error.ptr())(e.what());
+      err.attr("file") = "<scenario>", err.attr("pointer") = "/demand/" + std::to_string(e.group()) + "/count";
+      err.attr("reason") = e.what();
+      PyErr_SetObject(scenario_error.ptr(), err.ptr());
     } catch (const FileError& e) {  // a file that cannot be written: OSError with the path, as open() raises
       py::object err = py::reinterpret_borrow<py::object>(PyExc_OSError)(e.what());
       err.attr("filename") = e.path().string();
@@ -299,6 +305,34 @@ PYBIND11_MODULE(pedroute, m) {
         "Travel-time user equilibrium for one demand group (as `pedroute assign`; routes generated if none are "
         "listed). Returns iterations as arrays: shares, counts, mean_travel_time_s (iterations × routes), "
         "relative_gap, spread_s, overall_mean_s, plus routes, method, converged, stop_reason, final_shares.");
+  py::class_<SimulationPy>(m, "Simulation",
+                           "A run stepped from Python (control loops): step(n), time, agents(), add_agent(), "
+                           "set_route(), result(). Stepping to the end gives the RunResult simulate() gives.")
+      .def(py::init<const Scenario&, std::uint64_t, bool, int, double>(), py::arg("scenario"), py::arg("seed") = 1,
+           py::arg("dynamic_potential") = false, py::arg("threads") = 1, py::arg("fps") = 0.0,
+           "Places the count groups at t = 0 (ScenarioError /demand/<i>/count if a crowd does not fit).")
+      .def("step", &SimulationPy::step, py::arg("n") = 1,
+           "Advances up to n time steps (fewer if the run ends); returns whether anyone is still walking or still "
+           "to come (and time is left). Ctrl-C interrupts it (KeyboardInterrupt).")
+      .def_property_readonly("time", &SimulationPy::time, "Simulated time [s].")
+      .def("agents", &SimulationPy::agents,
+           "The present pedestrians as arrays: id, group, x, y, vx, vy, route (-1: none), target (index into "
+           "target_names: the area or destination set walked to now), v0, radius.")
+      .def_property_readonly("target_names", &SimulationPy::target_names,
+                             "Names of the targets agents()['target'] indexes: the areas, then destination sets "
+                             "('a|b').")
+      .def("add_agent", &SimulationPy::add_agent, py::arg("x"), py::arg("y"), py::arg("group") = py::int_(0),
+           py::arg("route") = py::none(), py::arg("v0") = 0.0, py::arg("radius") = 0.0,
+           "Adds a pedestrian now, walking at once, with its group's (index or name) destination and routes "
+           "(route: index, default the first; -1 or None without routes); v0 and radius 0: drawn from the group's "
+           "mix. Returns its id. ValueError with the reason if the spot is not walkable, too close to a wall or "
+           "overlaps someone, or group, route, v0 or radius are invalid.")
+      .def("set_route", &SimulationPy::set_route, py::arg("agent_id"), py::arg("route_index"),
+           "Sends a walking pedestrian along another route of its group, from that route's first area. "
+           "ValueError if it is not walking or the route does not exist.")
+      .def("result", &SimulationPy::result, py::return_value_policy::reference_internal,
+           "Ends the run and returns its RunResult (as simulate() returns it); the same object on later calls.");
+
   m.def("study", &pedroute::python::study, py::arg("scenario"), py::arg("replications") = 100, py::arg("seed") = 1,
         py::arg("out") = py::none(), py::arg("threads") = 0, py::arg("assignment_replications") = 0,
         "The study of `pedroute study`: routes, assignment from both starts, `replications` seeded runs per Table 1 "

@@ -39,6 +39,7 @@ namespace {
 
 constexpr std::uint64_t kDemandStream = 0x64656d616e64ull;  // "demand"
 constexpr std::uint64_t kPremovementStream = 0x7072656d6f7665ull;  // "premove"
+constexpr std::uint64_t kAddedStream = 0x6164646564ull;            // "added"
 constexpr double kHoldPlaceTime_s = 1.0;  // a waiting pedestrian returns to its spot at (offset)/1 s
 constexpr int kMaxPlacementTries = 20000;                   // per pedestrian placed at t = 0
 constexpr int kMaxFlowTries = 200;                          // per step for a flow pedestrian
@@ -110,7 +111,17 @@ class PlacementGrid {
 class Run {
  public:
   Run(const World& world, const RunOptions& options);
-  RunResult run();
+  void start();    // places the count groups at t = 0, sets up density maps and dynamic potentials
+  bool advance();  // one pass of the run loop; false (nothing moved) once the run has ended
+  bool running() const;  // would the next advance() move anyone (or create someone)?
+  RunResult finish();
+  // For Simulation: the state between steps, pedestrians added and rerouted from outside.
+  double time_s() const { return time_; }
+  AgentsView agents() const { return view(time_, step_); }
+  std::span<const int> targets() const { return agents_.target; }
+  const std::vector<PedestrianRecord>& records() const { return records_; }
+  int add_agent(const AddedAgent& added);
+  void set_route(int id, int route);
 
  private:
   void resolve_demand();
@@ -129,10 +140,11 @@ class Run {
     int type = 0;
     double v0 = 0.0, radius = 0.0;
   };
-  Attributes draw_attributes(int g);
+  Attributes draw_attributes(int g, SplitMix64& rng);
   bool may_stand(int g, Vec2 p, double radius) const;  // in the origin, walkable, ≥ R from walls
   bool try_place(int g, int k, double time, int max_tries);
   void add_pedestrian(int g, int k, const Attributes& at, Vec2 p, double time);
+  void add_pedestrian_on(int g, int route, double scheduled_s, const Attributes& at, Vec2 p, double time);
   void place_count_group(int g);
   // The stages of one step, in order (run()).
   bool create_due_pedestrians();  // demand: flow pedestrians due now; false while some are still to come
@@ -171,6 +183,9 @@ class Run {
   std::vector<std::uint8_t> arrived_;
   std::vector<LineCounts> lines_;
   double time_ = 0.0;
+  long step_ = 0;
+  bool ended_ = false, timed_out_ = false;
+  tbb::task_arena arena_;
   // Dynamic potential per destination area (nullptr where off), spec §7.
   std::vector<std::unique_ptr<DynamicPotential>> dynamic_;
   long dynamic_interval_steps_ = 0;
@@ -204,7 +219,8 @@ Run::Run(const World& world, const RunOptions& options)
       rng_(hash_key(options.seed, kDemandStream, 0, 0)),
       model_(params_of(types_), world.walls, bounding_box(world.input.geometry),
              model_config(world.input, types_, options.seed)),
-      placement_(bounding_box(world.input.geometry), 0.6) {
+      placement_(bounding_box(world.input.geometry), 0.6),
+      arena_(std::max(1, options.threads)) {
   const auto& areas = sc_.geometry.areas;
   for (std::size_t a = 0; a < areas.size(); ++a) {
     area_box_.push_back(bounding_box(areas[a].polygon));
@@ -295,15 +311,15 @@ void Run::resolve_demand() {
   }
 }
 
-Run::Attributes Run::draw_attributes(int g) {
+Run::Attributes Run::draw_attributes(int g, SplitMix64& rng) {
   const ResolvedGroup& r = groups_[g];
-  const double u = rng_.uniform() * r.cumulative_share.back();
+  const double u = rng.uniform() * r.cumulative_share.back();
   std::size_t t = 0;
   while (t + 1 < r.types.size() && u >= r.cumulative_share[t]) ++t;
   const int type = r.types[t];
   const PedestrianType& pt = types_[type];
-  const double v0 = draw_speed(pt.speed, rng_);
-  return {type, v0, rng_.uniform(pt.radius_min, pt.radius_max)};
+  const double v0 = draw_speed(pt.speed, rng);
+  return {type, v0, rng.uniform(pt.radius_min, pt.radius_max)};
 }
 
 bool Run::may_stand(int g, Vec2 p, double radius) const {
@@ -314,7 +330,7 @@ bool Run::may_stand(int g, Vec2 p, double radius) const {
 bool Run::try_place(int g, int k, double time, int max_tries) {
   const Box box = area_box_[groups_[g].origin];
   // Attributes first, so that they do not depend on how many tries the position takes.
-  const Attributes at = draw_attributes(g);
+  const Attributes at = draw_attributes(g, rng_);
   for (int attempt = 0; attempt < max_tries; ++attempt) {
     const Vec2 p{rng_.uniform(box.min.x, box.max.x), rng_.uniform(box.min.y, box.max.y)};
     if (!may_stand(g, p, at.radius)) continue;
@@ -327,15 +343,19 @@ bool Run::try_place(int g, int k, double time, int max_tries) {
 }
 
 void Run::add_pedestrian(int g, int k, const Attributes& at, Vec2 p, double time) {
+  add_pedestrian_on(g, groups_[g].route_of[k], groups_[g].times[k], at, p, time);
+}
+
+void Run::add_pedestrian_on(int g, int route, double scheduled_s, const Attributes& at, Vec2 p, double time) {
   const ResolvedGroup& r = groups_[g];
   PedestrianRecord rec;
   rec.id = static_cast<int>(records_.size());
   rec.group = g;
   rec.type = at.type;
-  rec.route = sc_.demand[g].routes.empty() ? -1 : r.route_of[k];
+  rec.route = sc_.demand[g].routes.empty() ? -1 : route;
   rec.v0 = at.v0;
   rec.radius = at.radius;
-  rec.scheduled_s = r.times[k];
+  rec.scheduled_s = scheduled_s;
   rec.created_s = time;
   // Pre-movement from its own counter-based stream (seed, id), so that groups without one draw
   // exactly what they drew before it existed.
@@ -346,7 +366,7 @@ void Run::add_pedestrian(int g, int k, const Attributes& at, Vec2 p, double time
                                                                    static_cast<std::uint64_t>(rec.id), 0));
   for (int m : measurement_areas_)
     if (inside_area(m, p)) rec.measurement_entry_s = time;
-  const std::vector<int>* plan = &r.routes[std::max(0, r.route_of[k])];
+  const std::vector<int>* plan = &r.routes[std::max(0, route)];
   records_.push_back(rec);
   plan_.push_back(plan);
   waiting_spot_.push_back(p);
@@ -371,7 +391,7 @@ void Run::place_count_group(int g) {
   for (std::size_t a = 0; a < agents_.position.size(); ++a) placement_.add(agents_.position[a], agents_.radius[a]), fixed.push_back({agents_.position[a], agents_.radius[a]});
   std::vector<Attributes> at;
   std::vector<double> radii;
-  for (int j = 0; j < n; ++j) at.push_back(draw_attributes(g)), radii.push_back(at.back().radius);
+  for (int j = 0; j < n; ++j) at.push_back(draw_attributes(g, rng_)), radii.push_back(at.back().radius);
   const ResolvedGroup& r = groups_[g];
   const auto [r_min, r_max, r_rms] = radii_of_mix(r, types_);
   const PlacementRule rule = [&](Vec2 p, double radius) { return may_stand(g, p, radius); };
@@ -575,7 +595,7 @@ void Run::move(long step) {
   model_.step(state(), step, {pos_next_, vel_next_});
 }
 
-RunResult Run::run() {
+void Run::start() {
   const double dt = sc_.model.time_step_s;
   for (double t : options_.density_times_s)
     density_.emplace_back(world_.grid, sc_.output.density.lattice_m, sc_.output.density.diameter_m, t,
@@ -598,31 +618,53 @@ RunResult Run::run() {
       }
     dynamic_interval_steps_ = std::max(1L, std::lround(sc_.dynamic_potential.interval_s / dt));
   }
-  RunResult result;
-  tbb::task_arena arena(std::max(1, options_.threads));
-  for (long step = 0;; ++step) {
-    time_ = step * dt;
-    const bool all_created = create_due_pedestrians();
-    if (all_created && agents_.empty()) break;
-    if (time_ >= sc_.model.max_time_s - 1e-9) {
-      result.timed_out = !agents_.empty();
-      break;
-    }
-    const AgentsView now = view(time_, step);
-    arena.execute([&] {
-      update_dynamic_potentials(now, step);
-      update_desired_directions();
-    });
-    record(now, step);
-    arena.execute([&] {
-      move(step);
-      advance_targets(time_ + dt);
-      measure(time_ + dt);
-    });
-    time_ = (step + 1) * dt;
-    remove_arrivals();
-    if ((step + 1) % 50 == 0) sort_spatially();
+}
+
+bool Run::advance() {
+  if (ended_) return false;
+  const double dt = sc_.model.time_step_s;
+  const long step = step_;
+  time_ = step * dt;
+  const bool all_created = create_due_pedestrians();
+  if (all_created && agents_.empty()) {
+    ended_ = true;
+    return false;
   }
+  if (time_ >= sc_.model.max_time_s - 1e-9) {
+    timed_out_ = !agents_.empty();
+    ended_ = true;
+    return false;
+  }
+  const AgentsView now = view(time_, step);
+  arena_.execute([&] {
+    update_dynamic_potentials(now, step);
+    update_desired_directions();
+  });
+  record(now, step);
+  arena_.execute([&] {
+    move(step);
+    advance_targets(time_ + dt);
+    measure(time_ + dt);
+  });
+  time_ = (step + 1) * dt;
+  remove_arrivals();
+  if ((step + 1) % 50 == 0) sort_spatially();
+  step_ = step + 1;
+  return true;
+}
+
+bool Run::running() const {
+  if (ended_) return false;
+  // As advance() decides at its start: someone present or still to come, and time left.
+  bool to_come = !pending_.empty();
+  for (std::size_t g = 0; g < groups_.size(); ++g) to_come |= groups_[g].flow && next_flow_[g] < groups_[g].times.size();
+  return (to_come || !agents_.empty()) && step_ * sc_.model.time_step_s < sc_.model.max_time_s - 1e-9;
+}
+
+RunResult Run::finish() {
+  if (!running()) advance();  // the loop's last pass: it only creates who is due and ends the run
+  RunResult result;
+  result.timed_out = timed_out_;
   result.end_time_s = time_;
   result.present_at_end = static_cast<int>(agents_.size());
   result.pedestrians = std::move(records_);
@@ -631,11 +673,90 @@ RunResult Run::run() {
   return result;
 }
 
+int Run::add_agent(const AddedAgent& added) {
+  if (ended_) throw std::logic_error("add_agent: the run has ended");
+  const int g = added.group;
+  if (g < 0 || g >= static_cast<int>(groups_.size()))
+    throw std::invalid_argument(fmt::format("add_agent: no demand group {} (the scenario has {})", g, groups_.size()));
+  const bool has_routes = !sc_.demand[g].routes.empty();
+  const int route = added.route.value_or(has_routes ? 0 : -1);
+  const int routes = static_cast<int>(groups_[g].routes.size());
+  if (has_routes && (route < 0 || route >= routes))
+    throw std::invalid_argument(fmt::format("add_agent: group {} has routes 0 to {}, not {}", g, routes - 1, route));
+  if (!has_routes && route != -1)
+    throw std::invalid_argument(fmt::format("add_agent: group {} has no routes (route -1: straight to its destination), not {}", g, route));
+  // Attributes from the pedestrian's own stream (seed, id): adding one leaves the demand's draws as they were.
+  SplitMix64 rng(hash_key(options_.seed, kAddedStream, records_.size(), 0));
+  Attributes at = draw_attributes(g, rng);
+  if (!(added.v0 >= 0.0 && added.v0 <= model_.config().max_v0))
+    throw std::invalid_argument(fmt::format("add_agent: v0 {} m/s is not in [0, {}] (0: drawn from the group's mix; the "
+                                            "largest desired speed of the scenario's types)", added.v0, model_.config().max_v0));
+  if (!(added.radius >= 0.0 && added.radius <= max_radius_))
+    throw std::invalid_argument(fmt::format("add_agent: radius {} m is not in [0, {}] (0: drawn from the group's mix; the "
+                                            "largest radius of the scenario's types)", added.radius, max_radius_));
+  if (added.v0 > 0.0) at.v0 = added.v0;
+  if (added.radius > 0.0) at.radius = added.radius;
+  const Vec2 p = added.position;
+  if (!is_walkable(sc_.geometry, p)) throw std::invalid_argument(fmt::format("add_agent: ({}, {}) is not walkable", p.x, p.y));
+  const double clearance = model_.walls().clearance(p), needed = std::max(at.radius, model_.config().wall_clearance_m);
+  if (clearance < needed)
+    throw std::invalid_argument(fmt::format("add_agent: ({}, {}) is {:.3f} m from a wall, closer than {:.3f} m", p.x, p.y,
+                                            clearance, needed));
+  for (std::size_t a = 0; a < agents_.size(); ++a)
+    if (norm(agents_.position[a] - p) < agents_.radius[a] + at.radius)
+      throw std::invalid_argument(fmt::format("add_agent: a body of radius {:.3f} m at ({}, {}) overlaps pedestrian {} at "
+                                              "({:.3f}, {:.3f})", at.radius, p.x, p.y, agents_.id[a],
+                                              agents_.position[a].x, agents_.position[a].y));
+  add_pedestrian_on(g, route, time_, at, p, time_);
+  records_.back().premovement_s = 0.0;  // it walks at once
+  return records_.back().id;
+}
+
+void Run::set_route(int id, int route) {
+  const auto present = std::find(agents_.id.begin(), agents_.id.end(), id);
+  if (present == agents_.id.end())
+    throw std::invalid_argument(fmt::format("set_route: pedestrian {} is not walking (unknown, not yet created or arrived)", id));
+  const int g = records_[id].group;
+  const int routes = static_cast<int>(groups_[g].routes.size());
+  if (sc_.demand[g].routes.empty())
+    throw std::invalid_argument(fmt::format("set_route: pedestrian {}'s group {} has no routes", id, g));
+  if (route < 0 || route >= routes)
+    throw std::invalid_argument(fmt::format("set_route: group {} has routes 0 to {}, not {}", g, routes - 1, route));
+  const std::size_t a = static_cast<std::size_t>(present - agents_.id.begin());
+  plan_[id] = &groups_[g].routes[route];
+  records_[id].route = route;
+  agents_.leg[a] = 0;  // from the new route's first area (advance_targets skips it if already inside)
+  agents_.target[a] = (*plan_[id])[0];
+}
+
 }  // namespace
+
+struct Simulation::Impl {
+  Impl(const World& world, RunOptions o) : options(std::move(o)), run(world, options) {}
+  RunOptions options;  // before run, which keeps a reference to it
+  Run run;
+};
+
+Simulation::Simulation(const World& world, RunOptions options) : impl_(std::make_unique<Impl>(world, std::move(options))) {
+  impl_->run.start();
+}
+Simulation::~Simulation() = default;
+bool Simulation::step() { return impl_->run.advance() && impl_->run.running(); }
+bool Simulation::running() const { return impl_->run.running(); }
+double Simulation::time_s() const { return impl_->run.time_s(); }
+AgentsView Simulation::agents() const { return impl_->run.agents(); }
+std::span<const int> Simulation::targets() const { return impl_->run.targets(); }
+const std::vector<PedestrianRecord>& Simulation::pedestrians() const { return impl_->run.records(); }
+int Simulation::add_agent(const AddedAgent& agent) { return impl_->run.add_agent(agent); }
+void Simulation::set_route(int id, int route) { impl_->run.set_route(id, route); }
+RunResult Simulation::finish() { return impl_->run.finish(); }
 
 RunResult simulate(const World& world, const RunOptions& options) {
   Run run(world, options);
-  return run.run();
+  run.start();
+  while (run.advance()) {
+  }
+  return run.finish();
 }
 
 }  // namespace pedroute

@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -77,7 +80,50 @@ struct RunResult {
 
 // Throws PlacementError if a group does not fit into its origin, std::invalid_argument if the
 // world's input or the options break a precondition validate() checks for scenarios.
+// The same as Simulation(world, options), step() until it returns false, finish().
 RunResult simulate(const World& world, const RunOptions& options);
+
+// A pedestrian added to a running simulation from outside (a control loop): created at the current
+// time, walking at once (no pre-movement), with its group's destination, routes and type mix.
+struct AddedAgent {
+  Vec2 position;
+  int group = 0;             // index into scenario.demand
+  std::optional<int> route;  // index into the group's routes; none: the first (without routes: -1, straight)
+  double v0 = 0.0;           // desired speed [m/s]; 0: drawn from the group's mix
+  double radius = 0.0;       // [m]; 0: drawn from the group's mix
+};
+
+// A run stepped from outside, one time step at a time: between steps the present pedestrians can be
+// read, added and sent along another route (control loops; the Python module's Simulation).
+class Simulation {
+ public:
+  // Places the count groups at t = 0 (throws as simulate()). `world` must outlive the simulation.
+  Simulation(const World& world, RunOptions options);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // One time step. True while the run goes on: someone walking or still to come, time left.
+  bool step();
+  bool running() const;
+  double time_s() const;
+  AgentsView agents() const;             // the present pedestrians; valid until the next call changing them
+  std::span<const int> targets() const;  // per present pedestrian (agents() order): its target (World)
+  const std::vector<PedestrianRecord>& pedestrians() const;  // everyone created so far, by id
+  // Adds a pedestrian, returns its id. std::invalid_argument with the reason if the group, route, v0
+  // or radius do not exist or exceed the scenario's, or the spot is not walkable, too close to a wall
+  // or overlaps a present pedestrian.
+  int add_agent(const AddedAgent& agent);
+  // Sends present pedestrian `id` along route `route` of its group, from that route's first area;
+  // std::invalid_argument if it is not walking or the route does not exist.
+  void set_route(int id, int route);
+  // The run's result, as simulate() returns it; the simulation is spent afterwards.
+  RunResult finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 
 }  // namespace pedroute

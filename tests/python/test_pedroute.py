@@ -258,6 +258,108 @@ def test_study_without_out_leaves_no_files_and_ctrl_c_stops_it(tmp_path, monkeyp
     assert [p.name for p in (tmp_path / "long.partial").iterdir()] == ["cache"]
 
 
+def agents_table(a):
+    """agents() rows by id, for comparing with trajectory rows."""
+    order = np.argsort(a["id"])
+    return {k: v[order] for k, v in a.items()}
+
+
+def test_stepping_to_the_end_is_simulate_bit_for_bit():
+    s = pedroute.Scenario.load(str(BOTTLENECK))
+    reference = pedroute.simulate(s, seed=3)
+    sim = pedroute.Simulation(s, seed=3)
+    dt = s.to_dict()["model"]["time_step_s"]
+    stride = round(1 / (reference.fps * dt))
+    assert sim.step(20 * stride) and sim.time == 20 * stride * dt
+    # agents() now is the state the 21st output frame records (frame 20, before its step).
+    now, t = agents_table(sim.agents()), reference.trajectories
+    frame = t[t["frame"] == 20]
+    assert np.array_equal(now["id"], frame["id"]) and np.array_equal(now["x"], frame["x"])
+    assert np.array_equal(now["vy"], frame["vy"])
+    assert np.all(now["route"] == -1) and set(now["target"]) == {s.areas.index("exit")}
+    assert sim.target_names[s.areas.index("exit")] == "exit"
+    while sim.step(7):  # any stride of steps
+        pass
+    assert not sim.step()  # ended: stays ended
+    r = sim.result()
+    assert r is sim.result()
+    assert len(r.trajectories) == len(t)
+    for column in t.dtype.names:
+        assert np.array_equal(r.trajectories[column], t[column]), column
+    assert json.dumps(r.summary) == json.dumps(reference.summary)  # NaN-aware and exact
+    assert json.dumps(r.pedestrians) == json.dumps(reference.pedestrians)
+    with pytest.raises(RuntimeError):
+        sim.step()
+
+
+def test_an_added_agent_walks_to_its_destination_and_bad_spots_are_refused():
+    s = pedroute.Scenario.load(str(BOTTLENECK))
+    sim = pedroute.Simulation(s, seed=1)
+    sim.step(40)
+    crowd = sim.agents()
+    n = len(pedroute.simulate(s, seed=1).pedestrians)
+    new = sim.add_agent(12.0, 5.0, group="evacuees", v0=1.2, radius=0.2)
+    assert new == n  # ids continue after the demand's
+    a = sim.agents()
+    mine = a["id"] == new
+    assert (a["x"][mine], a["y"][mine], a["v0"][mine], a["radius"][mine]) == (12.0, 5.0, 1.2, 0.2)
+    assert a["target"][mine] == s.areas.index("exit")
+    for x, y, why in [(10.15, 2.0, "not walkable"), (12.0, 0.1, "from a wall"),
+                      (crowd["x"][0] + 0.1, crowd["y"][0], f"overlaps pedestrian {crowd['id'][0]}"),
+                      (12.0, 5.3, f"overlaps pedestrian {new}")]:
+        with pytest.raises(ValueError, match=why):
+            sim.add_agent(x, y, radius=0.2)
+    for kwargs, why in [({"group": 3}, "no demand group 3"), ({"group": "nobody"}, "no demand group named"),
+                        ({"route": 2}, "no routes"), ({"v0": 50.0}, "v0"), ({"radius": 2.0}, "radius")]:
+        with pytest.raises(ValueError, match=why):
+            sim.add_agent(12.0, 8.0, **kwargs)
+    while sim.step(100):
+        pass
+    r = sim.result()
+    p = r.pedestrians[new]
+    assert p["created_s"] == pytest.approx(40 * 0.05) and p["premovement_s"] == 0.0
+    # It walks the 2 m to the exit (x >= 14) at no more than its top speed (1.3 v0 in the model) and arrives.
+    assert np.isfinite(p["arrival_s"]) and p["arrival_s"] - p["created_s"] >= (14.0 - 12.0) / (1.3 * 1.2) - 0.1
+    assert r.summary["created"] == n + 1 and r.summary["present_at_end"] == 0
+    rows = r.trajectories[r.trajectories["id"] == new]
+    assert rows["x"][0] == 12.0 and rows["x"][-1] < 14.0 <= rows["x"][-1] + 1.2 * 1.3 * 0.1 + 1e-9
+
+
+def test_set_route_sends_a_pedestrian_to_the_other_routes_first_area():
+    s = pedroute.with_routes(pedroute.Scenario.load(str(FIGURE1)))
+    routes = s.to_dict()["demand"][0]["routes"]
+    assert len(routes) == 2
+    sim = pedroute.Simulation(s, seed=4)
+    sim.step(10)
+    a = sim.agents()
+    below = a["id"][a["route"] == 0]
+    assert len(below) > 0
+    pid = int(below[0])
+    sim.set_route(pid, 1)
+    a = sim.agents()
+    names = sim.target_names
+    assert a["route"][a["id"] == pid] == 1
+    assert names[int(a["target"][a["id"] == pid][0])] == routes[1]["areas"][0]
+    with pytest.raises(ValueError, match="routes 0 to 1"):
+        sim.set_route(pid, 2)
+    with pytest.raises(ValueError, match="not walking"):
+        sim.set_route(10_000, 0)
+    while sim.step(100):
+        pass
+    switched = sim.result()
+    unswitched = pedroute.simulate(s, seed=4)
+    # Where it passes the obstacle (x = 10): below it (y < 2.5) on route 0, above (y > 4.5) after the switch.
+    def y_at_obstacle(run):
+        t = run.trajectories
+        rows = t[(t["id"] == pid) & (np.abs(t["x"] - 10.0) < 0.3)]
+        assert len(rows) > 0
+        return rows["y"]
+    assert np.all(y_at_obstacle(unswitched) < 2.5)
+    assert np.all(y_at_obstacle(switched) > 4.5)
+    assert switched.pedestrians[pid]["route"] == 1 and unswitched.pedestrians[pid]["route"] == 0
+    assert np.isfinite(switched.pedestrians[pid]["arrival_s"])
+
+
 def test_the_gil_is_released_while_cpp_runs():
     s = pedroute.Scenario.load(str(BOTTLENECK))
     sequential = [pedroute.simulate(s, seed=k)["summary"] for k in (1, 2)]
@@ -302,6 +404,25 @@ def test_memory_does_not_grow_over_100_runs():
     for k in range(100):
         r = pedroute.simulate(s, seed=k)
         del r
+    after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    assert after - before < 4096, (before, after)
+
+
+def test_memory_does_not_grow_over_100_stepped_runs():
+    s = pedroute.Scenario.load(str(CORRIDOR))
+
+    def stepped(seed):
+        sim = pedroute.Simulation(s, seed=seed)
+        sim.add_agent(20.0, 1.0, v0=1.0, radius=0.2)
+        while sim.step(25):
+            sim.agents()
+        return sim.result().summary["created"]
+
+    for k in range(20):
+        stepped(k)
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss  # KiB
+    for k in range(100):
+        stepped(k)
     after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     assert after - before < 4096, (before, after)
 
