@@ -52,6 +52,25 @@ class RunResult:
     def to_sqlite(self, path: str) -> None:
         """Writes trajectories.sqlite as `pedroute simulate` does (JuPedSim layout, PedPy reads it): the same bytes."""
 
+class Simulation:
+    """A run stepped from Python; stepping to the end gives the RunResult simulate() gives."""
+    def __init__(self, scenario: Scenario, seed: int = 1, dynamic_potential: bool = False, threads: int = 1,
+                 fps: float = 0.0) -> None: ...
+    def step(self, n: int = 1) -> bool:
+        """Up to n time steps; whether anyone is still walking or still to come (and time is left)."""
+    @property
+    def time(self) -> float: ...
+    def agents(self) -> dict[str, npt.NDArray[Any]]:
+        """Arrays id, group, x, y, vx, vy, route, target (index into target_names), v0, radius."""
+    @property
+    def target_names(self) -> list[str]: ...
+    def add_agent(self, x: float, y: float, group: int | str = 0, route: Optional[int] = None, v0: float = 0.0,
+                  radius: float = 0.0) -> int:
+        """Adds a walking pedestrian now; its id. ValueError (reason) for a bad spot, group, route, v0, radius."""
+    def set_route(self, agent_id: int, route_index: int) -> None:
+        """Sends a walking pedestrian along another route of its group, from that route's first area."""
+    def result(self) -> RunResult: ...
+
 def distance_field(scenario: Scenario, target: str, wall_penalty: bool = True, order: int = 2) -> dict[str, Any]:
     """{'values': (ny, nx) float array, 'walkable': (ny, nx) bool array, 'grid': {x0, y0, cell_size, nx, ny}, 'target': str}"""
 
