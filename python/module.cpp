@@ -335,10 +335,12 @@ PYBIND11_MODULE(pedroute, m) {
 
   m.def("study", &pedroute::python::study, py::arg("scenario"), py::arg("replications") = 100, py::arg("seed") = 1,
         py::arg("out") = py::none(), py::arg("threads") = 0, py::arg("assignment_replications") = 0,
-        "The study of `pedroute study`: routes, assignment from both starts, `replications` seeded runs per Table 1 "
-        "column (seeds seed, seed + 1, ...), density maps and the report, written to `out` (a temporary directory "
-        "when None). Returns {'table1': table1.json as a dict, 'runs': {column: {field: array}} from runs.csv, "
-        "'assignment': {'equal': ..., 'shortest-97': ...} from assignment_*.json, 'out': the directory or None}. "
+        py::arg("config") = py::none(),
+        "The study of `pedroute study [--config]`: routes, assignment from the configuration's starts, `replications` "
+        "seeded runs per column (seeds seed, seed + 1, ...), density maps and the report, written to `out` (a "
+        "temporary directory when None). config: None (the default columns before, equilibrium, one_shot), a study "
+        "configuration file (docs/study.md) or its dict. Returns {'table1': table1.json as a dict, 'runs': {column: "
+        "{field: array}} from runs.csv, 'assignment': {start: ...} from assignment_*.json, 'out': the directory or None}. "
         "Ctrl-C stops it after the runs in flight (KeyboardInterrupt).");
   m.def("simulate", &simulate_py, py::arg("scenario"), py::arg("seed") = 1, py::arg("dynamic_potential") = false,
         py::arg("threads") = 1, py::arg("fps") = 0.0, py::arg("callback") = py::none(), py::arg("callback_every") = 0,

@@ -108,6 +108,7 @@ def study(
     out: Optional[str | os.PathLike[str]] = None,
     threads: int = 0,
     assignment_replications: int = 0,
+    config: Optional[str | os.PathLike[str] | dict[str, Any]] = None,
 ) -> dict[str, Any]:
-    """`pedroute study` into `out` (temporary when None): {'table1': dict, 'runs': {column: {field: array}},
-    'assignment': {'equal': dict, 'shortest-97': dict}, 'out': str | None}. Ctrl-C raises KeyboardInterrupt."""
+    """`pedroute study [--config]` into `out` (temporary when None): {'table1': dict, 'runs': {column: {field: array}},
+    'assignment': {start: dict}, 'out': str | None}. Ctrl-C raises KeyboardInterrupt."""

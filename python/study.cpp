@@ -77,14 +77,21 @@ py::dict runs_by_column(const fs::path& path) {
   return out;
 }
 
+StudyConfig study_config(const py::object& config) {
+  if (config.is_none()) return StudyConfig{};
+  if (py::isinstance<py::dict>(config))
+    return parse_study_config(py::module_::import("json").attr("dumps")(config).cast<std::string>(), "<dict>");
+  return load_study_config(py::str(config).cast<std::string>());
+}
+
 // run_study in a worker while this (the main) thread watches for Ctrl-C every 0.1 s.
-void run_interruptibly(const Scenario& scenario, StudyOptions options) {
+void run_interruptibly(const Scenario& scenario, const StudyConfig& config, StudyOptions options) {
   std::atomic<bool> stop{false};
   options.stop = &stop;
   std::optional<py::error_already_set> interrupted;
   {
     py::gil_scoped_release release;
-    std::future<void> done = std::async(std::launch::async, [&] { run_study(scenario, options); });
+    std::future<void> done = std::async(std::launch::async, [&] { run_study(scenario, config, options); });
     while (done.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready) {
       py::gil_scoped_acquire gil;
       if (!interrupted && PyErr_CheckSignals() != 0) {
@@ -107,24 +114,21 @@ void run_interruptibly(const Scenario& scenario, StudyOptions options) {
 }  // namespace
 
 py::dict study(const Scenario& scenario, int replications, std::uint64_t seed, const py::object& out, int threads,
-               int assignment_replications) {
+               int assignment_replications, const py::object& config) {
   if (replications < 1) throw py::value_error("study: replications must be >= 1");
+  const StudyConfig columns = study_config(config);
   const bool temporary = out.is_none();
   const fs::path dir = temporary ? fs::path(py::module_::import("tempfile").attr("mkdtemp")().cast<std::string>()) / "study"
                                  : fs::path(py::str(out).cast<std::string>());
-  StudyOptions options;
-  options.out = dir;
-  options.runs = replications;
-  options.seed = seed;
-  options.threads = threads;
-  options.assignment_replications = assignment_replications;
-  options.resume = !temporary;  // as `pedroute study`: a call after Ctrl-C resumes the finished stages
+  // resume as `pedroute study`: a call after Ctrl-C resumes the finished stages.
+  const StudyOptions options{.out = dir, .runs = replications, .threads = threads, .seed = seed,
+                             .assignment_replications = assignment_replications, .resume = !temporary, .stop = nullptr};
   auto remove_temporary = [&] {
     if (temporary) py::module_::import("shutil").attr("rmtree")(dir.parent_path().string(), true);
   };
   py::dict result;
   try {
-    run_interruptibly(scenario, options);
+    run_interruptibly(scenario, columns, options);
     result["table1"] = json_file(dir / "table1.json");
     result["runs"] = runs_by_column(dir / "runs.csv");
     std::vector<std::string> starts;  // assignment_<start>.json

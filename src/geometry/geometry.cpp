@@ -227,16 +227,24 @@ std::string polygon_problem(const Polygon& polygon) {
   return {};
 }
 
-Polygon polygon_from_wkt(const std::string& wkt) {
-  BPolygon b;
+namespace {
+
+// Boost's reader, its exceptions as std::invalid_argument; rings closed and oriented.
+template <class Shape>
+Shape read_wkt_shape(const std::string& wkt) {
+  Shape shape;
   try {
-    bg::read_wkt(wkt, b);
+    bg::read_wkt(wkt, shape);
   } catch (const std::exception& e) {
     throw std::invalid_argument(std::string("invalid WKT: ") + e.what());
   }
-  bg::correct(b);
-  return from_boost(b);
+  bg::correct(shape);
+  return shape;
 }
+
+}  // namespace
+
+Polygon polygon_from_wkt(const std::string& wkt) { return from_boost(read_wkt_shape<BPolygon>(wkt)); }
 
 std::vector<Polygon> polygons_from_wkt(const std::string& wkt) {
   const std::size_t start = wkt.find_first_not_of(" \t\r\n");
@@ -244,14 +252,7 @@ std::vector<Polygon> polygons_from_wkt(const std::string& wkt) {
   std::transform(type.begin(), type.end(), type.begin(), [](unsigned char c) { return std::toupper(c); });
   std::vector<Polygon> out;
   if (type.rfind("MULTIPOLYGON", 0) == 0) {
-    BMulti b;
-    try {
-      bg::read_wkt(wkt, b);
-    } catch (const std::exception& e) {
-      throw std::invalid_argument(std::string("invalid WKT: ") + e.what());
-    }
-    bg::correct(b);
-    for (const BPolygon& p : b) out.push_back(from_boost(p));
+    for (const BPolygon& p : read_wkt_shape<BMulti>(wkt)) out.push_back(from_boost(p));
   } else if (type.rfind("POLYGON", 0) == 0) {
     out.push_back(polygon_from_wkt(wkt));
     if (out.back().outer.empty()) out.clear();

@@ -233,13 +233,29 @@ def test_study_columns_satisfy_their_invariants(tmp_path):
     # The equilibrium column: the equal start's assignment converged by the method's criterion (the
     # seed's: spread of the routes' mean times), and its runs walk exactly its final counts.
     equal, settings = r["assignment"]["equal"], s.to_dict()["assignment"]
-    assert set(r["assignment"]) == {"equal", "shortest-97"}
+    assert set(r["assignment"]) == {"equal"}  # the default configuration's one start
     assert settings["method"] == "seed" and equal["converged"]
     assert equal["iterations"][-1]["spread_s"] <= settings["spread_tolerance_s"]
     eq = runs["equilibrium"]
     for below, above in zip(eq["line_gap-below"], eq["line_gap-above"]):
         assert sorted((below, above)) == sorted(equal["final_counts"])
     assert r["out"] == str(tmp_path / "study") and (tmp_path / "study" / "report.html").stat().st_size > 0
+
+
+def test_study_follows_its_configuration():
+    d, s = small_study_scenario()
+    config = {"assignment_starts": ["shortest-97", "equal"],
+              "columns": [{"key": "eq97", "title": "from 97 %", "routing": "equilibrium", "start": "shortest-97"},
+                          {"key": "direct", "title": "shortest path", "routing": "shortest"}]}
+    r = pedroute.study(s, replications=2, config=config)
+    assert list(r["runs"]) == ["eq97", "direct"] and set(r["table1"]) == {"runs", "eq97", "direct"}
+    assert set(r["assignment"]) == {"equal", "shortest-97"}
+    final = r["assignment"]["shortest-97"]["final_counts"]
+    for below, above in zip(r["runs"]["eq97"]["line_gap-below"], r["runs"]["eq97"]["line_gap-above"]):
+        assert sorted((below, above)) == sorted(final)
+    with pytest.raises(pedroute.ScenarioError) as e:
+        pedroute.study(s, replications=1, config={"columns": [{"key": "x", "routing": "sideways"}]})
+    assert e.value.file == "<dict>" and e.value.pointer.startswith("/columns/0")
 
 
 def test_study_without_out_leaves_no_files_and_ctrl_c_stops_it(tmp_path, monkeypatch):
