@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "assign/assignment.hpp"
+#include "common/files.hpp"
 #include "assign/simulation_costs.hpp"
 #include "field/distance_field.hpp"
 #include "field/grid.hpp"
@@ -22,51 +23,20 @@
 #include "scenario/scenario.hpp"
 #include "routes/route_generator.hpp"
 #include "outputs/route_files.hpp"
-#include "outputs/trajectory_writer.hpp"
 #include "scenario/scenario_routes.hpp"
+#include "scenario/scenario_wkt.hpp"
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
 
+#include "run_result.hpp"
+#include "simulation.hpp"
+#include "study.hpp"
+
 namespace py = pybind11;
 using namespace pedroute;
+using namespace pedroute::python;
 
 namespace {
-
-// Raised from FrameRecorder when Python has a pending signal (Ctrl-C): unwinds the run.
-struct Interrupted : std::runtime_error {
-  Interrupted() : std::runtime_error("interrupted") {}
-};
-
-// One row of the trajectory array (frame, time, id, x, y, vx, vy), as trajectories.csv has them.
-struct TrajectoryRow {
-  std::int64_t frame;
-  double time;
-  std::int64_t id;
-  double x, y, vx, vy;
-};
-
-// Records the frames a TrajectoryWriter at `fps` would write (every round(1/(fps·dt)) steps, frame
-// numbers counted at that rate), and gives Python a chance every frame: pending signals, a callback.
-class FrameRecorder final : public FrameSink {
- public:
-  FrameRecorder(double fps, double dt, py::object callback, long callback_every)
-      : every_(frame_stride(fps, dt)), callback_(std::move(callback)), callback_every_(callback_every) {}
-  bool wants(long step) const override { return step >= 0 && step % every_ == 0; }
-  void write(const AgentsView& a) override {
-    const long frame = a.frame / every_;
-    for (std::size_t k = 0; k < a.size(); ++k)
-      rows.push_back({frame, a.time_s, a.id[k], a.position[k].x, a.position[k].y, a.velocity[k].x, a.velocity[k].y});
-    py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-    if (!callback_.is_none() && callback_every_ > 0 && frame % callback_every_ == 0) callback_(frame, a.time_s, a.size());
-  }
-  std::vector<TrajectoryRow> rows;
-
- private:
-  long every_;
-  py::object callback_;
-  long callback_every_;
-};
 
 py::object json_loads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
 std::string json_dumps(const py::object& o) { return py::module_::import("json").attr("dumps")(o).cast<std::string>(); }
@@ -150,11 +120,12 @@ Scenario with_routes_py(const Scenario& scenario) {
   return with_routes_py_nogil(scenario);
 }
 
-py::dict simulate_py(const Scenario& scenario, std::uint64_t seed, bool dynamic_potential, int threads, double fps,
-                     py::object callback, long callback_every) {
+RunResultPy simulate_py(const Scenario& scenario, std::uint64_t seed, bool dynamic_potential, int threads, double fps,
+                        py::object callback, long callback_every) {
+  const double dt = scenario.model.time_step_s;
+  FrameRecorder recorder(fps > 0.0 ? fps : scenario.output.fps, dt, std::move(callback), callback_every);
   RunResult result;
-  const double rate = fps > 0.0 ? fps : scenario.output.fps;
-  FrameRecorder recorder(rate, scenario.model.time_step_s, std::move(callback), callback_every);
+  std::string wkt;
   {
     py::gil_scoped_release release;
     const World world = build_world(scenario);
@@ -164,37 +135,9 @@ py::dict simulate_py(const Scenario& scenario, std::uint64_t seed, bool dynamic_
     options.dynamic_potential = dynamic_potential;
     options.trajectories = &recorder;
     result = simulate(world, options);
+    wkt = walkable_wkt(world.input.geometry);  // what `pedroute simulate` stores in its trajectory file
   }
-  // Trajectories: one structured array, rows in (frame, id) order as the SQLite file's index.
-  std::stable_sort(recorder.rows.begin(), recorder.rows.end(),
-                   [](const TrajectoryRow& a, const TrajectoryRow& b) { return a.frame != b.frame ? a.frame < b.frame : a.id < b.id; });
-  py::array_t<TrajectoryRow> traj(static_cast<py::ssize_t>(recorder.rows.size()));
-  if (!recorder.rows.empty()) std::memcpy(traj.mutable_data(), recorder.rows.data(), recorder.rows.size() * sizeof(TrajectoryRow));
-  py::list peds;
-  for (const PedestrianRecord& p : result.pedestrians) {
-    py::dict d;
-    d["id"] = p.id, d["group"] = p.group, d["type"] = p.type, d["route"] = p.route, d["v0"] = p.v0;
-    d["radius"] = p.radius, d["created_s"] = p.created_s, d["premovement_s"] = p.premovement_s;
-    d["measurement_entry_s"] = p.measurement_entry_s, d["arrival_s"] = p.arrival_s;
-    peds.append(d);
-  }
-  py::dict summary;
-  summary["seed"] = seed;
-  summary["created"] = result.pedestrians.size();
-  summary["present_at_end"] = result.present_at_end;
-  summary["timed_out"] = result.timed_out;
-  summary["end_time_s"] = result.end_time_s;
-  summary["mean_travel_time_s"] = result.mean_travel_time_s();
-  summary["last_arrival_s"] = result.last_arrival_s();
-  py::dict lines;
-  for (const LineCounts& l : result.lines) lines[py::str(l.name)] = py::make_tuple(l.forward, l.backward);
-  summary["lines"] = lines;
-  py::dict out;
-  out["summary"] = summary;
-  out["trajectories"] = traj;
-  out["fps"] = 1.0 / (static_cast<double>(frame_stride(rate, scenario.model.time_step_s)) * scenario.model.time_step_s);
-  out["pedestrians"] = peds;
-  return out;
+  return RunResultPy(result, recorder, seed, std::move(wkt), dt);
 }
 
 // `pedroute assign` for one demand group: iterations as arrays (one row per iteration).
@@ -248,6 +191,36 @@ py::dict assign_py(const Scenario& input, const std::string& method, const std::
   return out;
 }
 
+// A WKT text, or anything with a `.wkt` (a shapely geometry).
+std::string wkt_text(const py::handle& geometry) {
+  if (py::isinstance<py::str>(geometry)) return geometry.cast<std::string>();
+  if (py::hasattr(geometry, "wkt")) return geometry.attr("wkt").cast<std::string>();
+  throw py::type_error("expected WKT text or a geometry with .wkt, got " + py::repr(geometry).cast<std::string>());
+}
+
+// Scenario.from_wkt: areas {name: (kind, wkt)}, lines {name: ((x, y), (x, y))}, the other sections as
+// the scenario file's keys (demand=[...], model={...}, name="...").
+Scenario scenario_from_wkt_py(const py::handle& walkable, const py::dict& areas, const py::list& obstacles,
+                              const py::dict& lines, const py::kwargs& sections) {
+  WktGeometry g;
+  g.walkable = wkt_text(walkable);
+  for (const py::handle o : obstacles) g.obstacles.push_back(wkt_text(o));
+  for (const auto& [name, value] : areas) {
+    const auto kind_and_shape = value.cast<py::sequence>();
+    if (kind_and_shape.size() != 2)
+      throw py::type_error("areas: expected {name: (kind, wkt)}, got " + py::repr(value).cast<std::string>());
+    g.areas.push_back({.name = name.cast<std::string>(), .kind = kind_and_shape[0].cast<std::string>(),
+                       .wkt = wkt_text(kind_and_shape[1])});
+  }
+  for (const auto& [name, ends] : lines) {
+    const auto [a, b] = ends.cast<std::pair<std::pair<double, double>, std::pair<double, double>>>();
+    g.lines.push_back({.name = name.cast<std::string>(), .segment = {{a.first, a.second}, {b.first, b.second}}});
+  }
+  const std::string text = json_dumps(sections);
+  py::gil_scoped_release release;
+  return scenario_from_wkt(g, text, "<wkt>");
+}
+
 }  // namespace
 
 PYBIND11_MODULE(pedroute, m) {
@@ -262,14 +235,50 @@ PYBIND11_MODULE(pedroute, m) {
       py::object err = py::reinterpret_borrow<py::object>(scenario_error.ptr())(e.what());
       err.attr("file") = e.file(), err.attr("pointer") = e.pointer(), err.attr("reason") = e.reason();
       PyErr_SetObject(scenario_error.ptr(), err.ptr());
+    } catch (const PlacementError& e) {  // a crowd that does not fit its origin: as the CLI reports it
+      py::object err = py::reinterpret_borrow<py::object>(scenario_error.ptr())(e.what());
+      err.attr("file") = "<scenario>", err.attr("pointer") = "/demand/" + std::to_string(e.group()) + "/count";
+      err.attr("reason") = e.what();
+      PyErr_SetObject(scenario_error.ptr(), err.ptr());
+    } catch (const FileError& e) {  // a file that cannot be written: OSError with the path, as open() raises
+      py::object err = py::reinterpret_borrow<py::object>(PyExc_OSError)(e.what());
+      err.attr("filename") = e.path().string();
+      PyErr_SetObject(PyExc_OSError, err.ptr());
     }
   });
+
+  py::class_<RunResultPy>(m, "RunResult",
+                          "One run: .summary (dict), .trajectories (read-only structured array frame, time, id, x, y, "
+                          "vx, vy in (frame, id) order), .fps, .pedestrians (list of dicts); also readable as "
+                          "r['summary'], ... . to_sqlite(path) writes the CLI's trajectories.sqlite.")
+      .def_property_readonly("summary", [](const RunResultPy& r) { return r.summary; })
+      .def_property_readonly("trajectories", [](const RunResultPy& r) { return r.trajectories; })
+      .def_property_readonly("fps", [](const RunResultPy& r) { return r.fps; }, "The frame rate recorded (1 / (stride · dt)).")
+      .def_property_readonly("pedestrians", [](const RunResultPy& r) { return r.pedestrians; })
+      .def("__getitem__", &RunResultPy::item, py::arg("key"))
+      .def("__contains__", [](const RunResultPy&, const std::string& key) {
+        const std::vector<std::string> keys = RunResultPy::keys();
+        return std::find(keys.begin(), keys.end(), key) != keys.end();
+      })
+      .def("keys", [](const RunResultPy&) { return RunResultPy::keys(); })
+      .def("__iter__", [](const RunResultPy&) { return py::iter(py::cast(RunResultPy::keys())); })
+      .def("__len__", [](const RunResultPy&) { return RunResultPy::keys().size(); })
+      .def("to_sqlite", &RunResultPy::to_sqlite, py::arg("path"),
+           "Writes the trajectories as `pedroute simulate` writes trajectories.sqlite (JuPedSim layout, read by "
+           "PedPy; the same writer, frames and row order, so the same bytes). OSError if it cannot be written.");
 
   py::class_<Scenario>(m, "Scenario", "A validated scenario (docs/scenario-format.md).")
       .def_static("load", [](const std::string& path) { return load_scenario(path); }, py::arg("path"),
                   "Reads, parses and validates a scenario file. Raises ScenarioError (file, pointer, reason).")
       .def_static("from_dict", [](const py::object& d) { return parse_scenario(json_dumps(d), "<dict>"); }, py::arg("d"),
                   "Parses and validates a scenario given as the JSON file's dict.")
+      .def_static("from_wkt", &scenario_from_wkt_py, py::arg("walkable_wkt"), py::arg("areas") = py::dict(),
+                  py::arg("obstacles") = py::list(), py::arg("lines") = py::dict(),
+                  "A scenario from WKT (or shapely geometries): walkable_wkt a POLYGON or MULTIPOLYGON whose holes "
+                  "are obstacles, areas {name: (kind, wkt)} with kind as in the file (origin, destination, "
+                  "intermediate, measurement), obstacles [wkt], lines {name: ((x, y), (x, y))}; every other "
+                  "section as keyword arguments with the file's keys (demand=[...], model={...}, name=...). "
+                  "Parsed and validated like a file: ScenarioError with pointer and reason.")
       .def("to_dict", [](const Scenario& s) { return json_loads(scenario_to_json(s)); },
            "The scenario as the JSON file's dict (every default written out).")
       .def("validate", [](const Scenario& s) { (void)parse_scenario(scenario_to_json(s), "<scenario>"); },
@@ -296,9 +305,46 @@ PYBIND11_MODULE(pedroute, m) {
         "Travel-time user equilibrium for one demand group (as `pedroute assign`; routes generated if none are "
         "listed). Returns iterations as arrays: shares, counts, mean_travel_time_s (iterations × routes), "
         "relative_gap, spread_s, overall_mean_s, plus routes, method, converged, stop_reason, final_shares.");
+  py::class_<SimulationPy>(m, "Simulation",
+                           "A run stepped from Python (control loops): step(n), time, agents(), add_agent(), "
+                           "set_route(), result(). Stepping to the end gives the RunResult simulate() gives.")
+      .def(py::init<const Scenario&, std::uint64_t, bool, int, double>(), py::arg("scenario"), py::arg("seed") = 1,
+           py::arg("dynamic_potential") = false, py::arg("threads") = 1, py::arg("fps") = 0.0,
+           "Places the count groups at t = 0 (ScenarioError /demand/<i>/count if a crowd does not fit).")
+      .def("step", &SimulationPy::step, py::arg("n") = 1,
+           "Advances up to n time steps (fewer if the run ends); returns whether anyone is still walking or still "
+           "to come (and time is left). Ctrl-C interrupts it (KeyboardInterrupt).")
+      .def_property_readonly("time", &SimulationPy::time, "Simulated time [s].")
+      .def("agents", &SimulationPy::agents,
+           "The present pedestrians as arrays: id, group, x, y, vx, vy, route (-1: none), target (index into "
+           "target_names: the area or destination set walked to now), v0, radius.")
+      .def_property_readonly("target_names", &SimulationPy::target_names,
+                             "Names of the targets agents()['target'] indexes: the areas, then destination sets "
+                             "('a|b').")
+      .def("add_agent", &SimulationPy::add_agent, py::arg("x"), py::arg("y"), py::arg("group") = py::int_(0),
+           py::arg("route") = py::none(), py::arg("v0") = 0.0, py::arg("radius") = 0.0,
+           "Adds a pedestrian now, walking at once, with its group's (index or name) destination and routes "
+           "(route: index, default the first; -1 or None without routes); v0 and radius 0: drawn from the group's "
+           "mix. Returns its id. ValueError with the reason if the spot is not walkable, too close to a wall or "
+           "overlaps someone, or group, route, v0 or radius are invalid.")
+      .def("set_route", &SimulationPy::set_route, py::arg("agent_id"), py::arg("route_index"),
+           "Sends a walking pedestrian along another route of its group, from that route's first area. "
+           "ValueError if it is not walking or the route does not exist.")
+      .def("result", &SimulationPy::result, py::return_value_policy::reference_internal,
+           "Ends the run and returns its RunResult (as simulate() returns it); the same object on later calls.");
+
+  m.def("study", &pedroute::python::study, py::arg("scenario"), py::arg("replications") = 100, py::arg("seed") = 1,
+        py::arg("out") = py::none(), py::arg("threads") = 0, py::arg("assignment_replications") = 0,
+        py::arg("config") = py::none(),
+        "The study of `pedroute study [--config]`: routes, assignment from the configuration's starts, `replications` "
+        "seeded runs per column (seeds seed, seed + 1, ...), density maps and the report, written to `out` (a "
+        "temporary directory when None). config: None (the default columns before, equilibrium, one_shot), a study "
+        "configuration file (docs/study.md) or its dict. Returns {'table1': table1.json as a dict, 'runs': {column: "
+        "{field: array}} from runs.csv, 'assignment': {start: ...} from assignment_*.json, 'out': the directory or None}. "
+        "Ctrl-C stops it after the runs in flight (KeyboardInterrupt).");
   m.def("simulate", &simulate_py, py::arg("scenario"), py::arg("seed") = 1, py::arg("dynamic_potential") = false,
         py::arg("threads") = 1, py::arg("fps") = 0.0, py::arg("callback") = py::none(), py::arg("callback_every") = 0,
-        "One run. Returns {'summary': dict, 'trajectories': structured array (frame, time, id, x, y, vx, vy) at "
-        "the scenario's output fps (or `fps`), 'fps', 'pedestrians': list of dicts}. callback(frame, time_s, present) "
-        "is called every `callback_every` output frames; Ctrl-C interrupts the run.");
+        "One run, as a RunResult: summary (dict), trajectories (structured array frame, time, id, x, y, vx, vy) at "
+        "the scenario's output fps (or `fps`), fps, pedestrians (list of dicts), to_sqlite(path). "
+        "callback(frame, time_s, present) is called every `callback_every` output frames; Ctrl-C interrupts the run.");
 }
