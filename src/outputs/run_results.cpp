@@ -100,7 +100,8 @@ void write_summary_json(const std::filesystem::path& file, const World& world, c
   j["scenario"] = scenario.name;
   j["seed"] = seed;
   j["created"] = static_cast<int>(result.pedestrians.size());
-  j["arrived"] = travel_time_stats(result, false).count;
+  const int arrived = travel_time_stats(result, false).count;
+  j["arrived"] = arrived;
   j["present_at_end"] = result.present_at_end;
   j["timed_out"] = result.timed_out;
   j["end_time_s"] = result.end_time_s;
@@ -140,8 +141,8 @@ void write_summary_json(const std::filesystem::path& file, const World& world, c
       }
     const SampleStats m = sample_stats(times);
     exits[scenario.geometry.areas[area].name] =
-        Json{{"arrived", static_cast<int>(times.size())}, {"share", json_number(static_cast<double>(times.size()) /
-                                                                               std::max<double>(1.0, travel_time_stats(result, false).count))},
+        Json{{"arrived", static_cast<int>(times.size())},
+             {"share", json_number(static_cast<double>(times.size()) / std::max(1, arrived))},
              {"mean_travel_time_s", json_number(m.mean)}, {"first_arrival_s", json_number(first)},
              {"last_arrival_s", json_number(last)}};
   }
