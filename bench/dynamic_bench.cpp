@@ -26,8 +26,7 @@ struct Fixture {
 
   explicit Fixture(int count) {
     const Grid g = rasterise(geometry, grid.cell_size);
-    const auto speed = wall_penalty_speed(g, wall_segments(geometry), grid.wall_penalty_range,
-                                          grid.wall_penalty_min_speed);
+    const auto speed = static_field_speed(g, wall_segments(geometry), grid);
     FastMarchingOptions opt;
     opt.speed = speed;
     static_field = distance_to(g, destination, opt);

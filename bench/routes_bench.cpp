@@ -15,7 +15,7 @@ struct CaseStudy {
   std::vector<double> speed;
   CaseStudy() {
     const auto walls = wall_segments(scenario.geometry);
-    speed = wall_penalty_speed(grid, walls, scenario.grid.wall_penalty_range, scenario.grid.wall_penalty_min_speed);
+    speed = static_field_speed(grid, walls, scenario.grid);
   }
 };
 

@@ -5,7 +5,7 @@
 //
 //   wall_sweep [a_wall=] [b_wall=] [wall_range=] [wall_w= (1: w(φ) on walls)] [r_min=] [r_max=]
 //              [use_mean=1 (diagnostics only)] [search_radius=] [wall_penalty=0|1] [wall_penalty_range=]
-//              [wall_penalty_min_speed=] [dt=] [rimea12_v0= (>0: everyone at that speed)] [seeds=3]
+//              [wall_penalty_min_speed=] [wall_penalty_in_narrow_passages=0|1] [dt=] [rimea12_v0= (>0: everyone at that speed)] [seeds=3]
 //              [layouts=imo,weidmann,rimea12,slow]
 #include <algorithm>
 #include <cstdio>
@@ -41,6 +41,8 @@ struct Settings {
                                         {"wall_penalty", GridSettings{}.wall_penalty ? "1" : "0"},
                                         {"wall_penalty_range", str(GridSettings{}.wall_penalty_range)},
                                         {"wall_penalty_min_speed", str(GridSettings{}.wall_penalty_min_speed)},
+                                        {"wall_penalty_in_narrow_passages",
+                                         GridSettings{}.wall_penalty_in_narrow_passages ? "1" : "0"},
                                         {"dt", str(ModelSettings{}.time_step_s)},
                                         {"rimea12_v0", "0"},
                                         {"seeds", "3"},
@@ -59,6 +61,7 @@ void apply(const Settings& s, Scenario& sc) {
   sc.grid.wall_penalty = s.num("wall_penalty") != 0.0;
   sc.grid.wall_penalty_range = s.num("wall_penalty_range");
   sc.grid.wall_penalty_min_speed = s.num("wall_penalty_min_speed");
+  sc.grid.wall_penalty_in_narrow_passages = s.num("wall_penalty_in_narrow_passages") != 0.0;
   sc.model.time_step_s = s.num("dt");
   set(sc.model.params);
   for (PedestrianType& t : sc.model.types) {
@@ -71,7 +74,9 @@ struct Stats {
   double mean = 0, lo = 1e9, hi = 0;
 };
 
-Stats run(const Settings& s, Scenario sc, std::size_t line, double per) {
+// One value per run, mean/min/max over the seeds.
+template <class Measure>
+Stats run(const Settings& s, Scenario sc, Measure measure) {
   apply(s, sc);
   const World world = build_world(sc);
   Stats st;
@@ -79,10 +84,14 @@ Stats run(const Settings& s, Scenario sc, std::size_t line, double per) {
   for (int seed = 1; seed <= seeds; ++seed) {
     RunOptions o;
     o.seed = static_cast<std::uint64_t>(seed);
-    const double f = test::line_flow(simulate(world, o), line) / per;
+    const double f = measure(simulate(world, o));
     st.mean += f / seeds, st.lo = std::min(st.lo, f), st.hi = std::max(st.hi, f);
   }
   return st;
+}
+
+Stats run(const Settings& s, const Scenario& sc, std::size_t line, double per) {
+  return run(s, sc, [&](const RunResult& r) { return test::line_flow(r, line) / per; });
 }
 
 void row(const Settings& s, const std::string& layout, double width, const char* unit, Stats st) {
@@ -124,6 +133,8 @@ int main(int argc, char** argv) {
       }
       row(s, "rimea12-corridor", 1.0, "P/s", run(s, sc, 0, 1.0));
       row(s, "rimea12-exit", 1.0, "P/s", run(s, sc, 1, 1.0));
+      row(s, "rimea12-late/middle-transit", 1.0, "ratio",
+          run(s, sc, [](const RunResult& r) { return test::late_over_middle_transit(r); }));
     } else if (l == "slow") {
       Scenario sc = test::room_with_door(10.0, 8.0, 1.0, 150);
       test::add_fixed_speed_type(sc, "v0.75", 0.75);

@@ -97,17 +97,18 @@ std::vector<int> cells_in(const Grid& grid, std::span<const Polygon> polygons) {
 
 std::vector<double> static_field_speed(const Grid& grid, std::span<const Segment> walls, const GridSettings& settings) {
   if (!settings.wall_penalty) return {};
-  return wall_penalty_speed(grid, walls, settings.wall_penalty_range, settings.wall_penalty_min_speed);
+  return wall_penalty_speed(grid, walls,
+                            {settings.wall_penalty_range, settings.wall_penalty_min_speed,
+                             settings.wall_penalty_in_narrow_passages});
 }
 
-std::vector<double> wall_penalty_speed(const Grid& grid, std::span<const Segment> walls, double range,
-                                       double min_speed) {
+std::vector<double> wall_distance(const Grid& grid, std::span<const Segment> walls, double cap) {
   const GridSpec& s = grid.spec;
-  std::vector<double> speed(s.size(), 0.0);
+  std::vector<double> distance(s.size(), 0.0);
   for (int idx = 0; idx < s.size(); ++idx) {
     if (!grid.walkable[idx]) continue;
     const Vec2 c = s.centre(idx);
-    double d = range;
+    double d = cap;
     for (const Segment& w : walls) {
       // Cheap box reject before the exact distance.
       if (c.x < std::min(w.a.x, w.b.x) - d || c.x > std::max(w.a.x, w.b.x) + d ||
@@ -115,7 +116,86 @@ std::vector<double> wall_penalty_speed(const Grid& grid, std::span<const Segment
         continue;
       d = std::min(d, norm(closest_point(w, c) - c));
     }
-    speed[idx] = min_speed + (1.0 - min_speed) * std::clamp(d / range, 0.0, 1.0);
+    distance[idx] = d;
+  }
+  return distance;
+}
+
+std::vector<double> passage_clearance(const Grid& grid, std::span<const double> distance) {
+  const GridSpec& s = grid.spec;
+  std::vector<int> order;
+  for (int idx = 0; idx < s.size(); ++idx)
+    if (grid.walkable[idx]) order.push_back(idx);
+  // Highest first, so that every cell an ascent can step to is done before the cells below it.
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return distance[a] != distance[b] ? distance[a] > distance[b] : a < b;
+  });
+  auto for_neighbours = [&](int idx, auto&& fn) {
+    const int i = idx % s.nx, j = idx / s.nx;
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di)
+        if ((di != 0 || dj != 0) && grid.is_walkable(i + di, j + dj)) fn(s.index(i + di, j + dj));
+  };
+  std::vector<int> up(s.size(), -1);  // the highest neighbour above a cell; −1 on a ridge
+  for (const int idx : order)
+    for_neighbours(idx, [&](int n) {
+      if (distance[n] > distance[idx] && (up[idx] < 0 || distance[n] > distance[up[idx]])) up[idx] = n;
+    });
+  std::vector<double> clearance(s.size(), -1.0);  // −1: not yet known
+  std::vector<int> ridge;
+  for (std::size_t first = 0; first < order.size();) {
+    std::size_t last = first;  // [first, last): the cells of one exact distance
+    while (last < order.size() && distance[order[last]] == distance[order[first]]) ++last;
+    const double level = distance[order[first]];
+    for (std::size_t k = first; k < last; ++k)
+      if (up[order[k]] >= 0) clearance[order[k]] = clearance[up[order[k]]];
+    // Ridge cells (none higher around them) of equal distance form a crest: the centre of an
+    // axis-parallel corridor, or the thickness of a door in a wall. A crest no longer than the
+    // passage is wide (2·level) is a door: the ascent goes on where its neighbours climb. A longer one
+    // is a corridor, whose clearance is its half-width.
+    for (std::size_t k = first; k < last; ++k) {
+      if (clearance[order[k]] >= 0.0) continue;
+      ridge.assign(1, order[k]);
+      clearance[order[k]] = level;
+      double beyond = level;
+      int i0 = order[k] % s.nx, i1 = i0, j0 = order[k] / s.nx, j1 = j0;
+      for (std::size_t r = 0; r < ridge.size(); ++r)
+        for_neighbours(ridge[r], [&](int n) {
+          if (distance[n] != level) return;
+          if (up[n] >= 0) {
+            beyond = std::max(beyond, clearance[n]);
+          } else if (clearance[n] < 0.0) {
+            clearance[n] = level;
+            ridge.push_back(n);
+            i0 = std::min(i0, n % s.nx), i1 = std::max(i1, n % s.nx);
+            j0 = std::min(j0, n / s.nx), j1 = std::max(j1, n / s.nx);
+          }
+        });
+      if (std::max(i1 - i0, j1 - j0) * s.h <= 2.0 * level)
+        for (const int c : ridge) clearance[c] = beyond;
+    }
+    first = last;
+  }
+  return clearance;
+}
+
+std::vector<double> wall_penalty_speed(const Grid& grid, std::span<const Segment> walls, const WallPenalty& penalty) {
+  const double range = penalty.range;
+  // Passages narrower than twice the range: the clearance is computed up to 2·range, where the
+  // penalty is back at full strength.
+  const std::vector<double> distance = wall_distance(grid, walls, penalty.in_narrow_passages ? range : 2.0 * range);
+  const std::vector<double> clearance =
+      penalty.in_narrow_passages ? std::vector<double>{} : passage_clearance(grid, distance);
+  const GridSpec& s = grid.spec;
+  std::vector<double> strength(s.size(), 1.0);
+  if (!clearance.empty())
+    for (int idx = 0; idx < s.size(); ++idx)
+      if (grid.walkable[idx]) strength[idx] = std::clamp((clearance[idx] - range) / range, 0.0, 1.0);
+  std::vector<double> speed(s.size(), 0.0);
+  for (int idx = 0; idx < s.size(); ++idx) {
+    if (!grid.walkable[idx]) continue;
+    const double full = penalty.min_speed + (1.0 - penalty.min_speed) * std::clamp(distance[idx] / range, 0.0, 1.0);
+    speed[idx] = strength[idx] * full + (1.0 - strength[idx]);
   }
   return speed;
 }

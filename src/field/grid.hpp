@@ -55,15 +55,34 @@ struct GridSettings {
   bool wall_penalty = true;            // slower speed near walls (spec §2)
   double wall_penalty_range = 0.5;     // [m]
   double wall_penalty_min_speed = 0.5; // F at the wall
+  bool wall_penalty_in_narrow_passages = false;  // also steer inside passages narrower than 2·range
   double memory_limit_mb = 4096.0;     // validation refuses grids whose fields would need more (grid_size.hpp)
 };
 
 // The speed F every static field uses: the wall penalty if `settings` ask for it, else empty (F = 1).
 std::vector<double> static_field_speed(const Grid& grid, std::span<const Segment> walls, const GridSettings& settings);
 
-// Speed field for the wall penalty (spec §2): F falls linearly from 1 at `range` metres from the
-// nearest wall edge to `min_speed` at the wall. Non-walkable cells get 0.
-std::vector<double> wall_penalty_speed(const Grid& grid, std::span<const Segment> walls, double range,
-                                       double min_speed);
+// The wall penalty (spec §2): F falls linearly from 1 at `range` metres from the nearest wall edge
+// to `min_speed` at the wall. Unless `in_narrow_passages`, its strength is scaled by
+// clamp((c − range)/range, 0, 1), c the passage clearance (passage_clearance): none inside a passage
+// narrower than 2·range, full where it is 4·range wide, in rooms and at doors in walls thinner than
+// their width (docs/simulation.md, "The wall penalty in narrow passages").
+struct WallPenalty {
+  double range = 0.5;       // [m]
+  double min_speed = 0.5;   // F at the wall
+  bool in_narrow_passages = false;
+};
+std::vector<double> wall_penalty_speed(const Grid& grid, std::span<const Segment> walls, const WallPenalty& penalty);
+
+// Distance from each walkable cell's centre to the nearest wall segment, exact up to `cap` (farther
+// cells get `cap`); 0 on non-walkable cells.
+std::vector<double> wall_distance(const Grid& grid, std::span<const Segment> walls, double cap);
+
+// The clearance of the passage each walkable cell lies in: the wall distance where a steepest ascent
+// of `distance` over the 8 neighbours ends. Where it ends on a crest of equal distance, the crest's
+// length decides: no longer than the passage is wide, it is a door and the ascent goes on beyond it;
+// longer, it is a corridor. So inside a corridor the clearance is its half-width; from a room, or a
+// door in a wall thinner than the door is wide, the ascent leaves into the open (the distance's cap).
+std::vector<double> passage_clearance(const Grid& grid, std::span<const double> distance);
 
 }  // namespace pedroute

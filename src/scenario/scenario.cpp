@@ -133,12 +133,14 @@ class Parser : public Reader {
 // Sections
 
 GridSettings parse_grid(const Parser& P, const json& j, const std::string& ptr) {
-  P.object(j, ptr, {"cell_size", "wall_penalty", "wall_penalty_range", "wall_penalty_min_speed", "memory_limit_mb"});
+  P.object(j, ptr, {"cell_size", "wall_penalty", "wall_penalty_range", "wall_penalty_min_speed",
+                    "wall_penalty_in_narrow_passages", "memory_limit_mb"});
   GridSettings g;
   P.opt(j, ptr, "cell_size", g.cell_size, {0.0, 5.0, true, false});
   P.opt(j, ptr, "wall_penalty", g.wall_penalty);
   P.opt(j, ptr, "wall_penalty_range", g.wall_penalty_range, kNonNegative);
   P.opt(j, ptr, "wall_penalty_min_speed", g.wall_penalty_min_speed, {0.0, 1.0, true, false});
+  P.opt(j, ptr, "wall_penalty_in_narrow_passages", g.wall_penalty_in_narrow_passages);
   P.opt(j, ptr, "memory_limit_mb", g.memory_limit_mb, kPositive);
   return g;
 }
@@ -708,6 +710,7 @@ std::string scenario_to_json(const Scenario& s) {
                       {"wall_penalty", s.grid.wall_penalty},
                       {"wall_penalty_range", s.grid.wall_penalty_range},
                       {"wall_penalty_min_speed", s.grid.wall_penalty_min_speed},
+                      {"wall_penalty_in_narrow_passages", s.grid.wall_penalty_in_narrow_passages},
                       {"memory_limit_mb", s.grid.memory_limit_mb}};
 
   root["demand"] = json::array();

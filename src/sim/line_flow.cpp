@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace pedroute {
 
@@ -17,6 +18,31 @@ double steady_flow(const std::vector<double>& t) {
   if (t.size() < 10) return NAN;
   const std::size_t lo = t.size() / 10, hi = t.size() - 1 - t.size() / 10;
   return t[hi] > t[lo] ? static_cast<double>(hi - lo) / (t[hi] - t[lo]) : NAN;
+}
+
+double late_over_middle_transit(const RunResult& run, std::size_t from, std::size_t to, double free_length) {
+  const std::size_t n = run.pedestrians.size();
+  const LineCounts& a = run.lines.at(from);
+  const LineCounts& b = run.lines.at(to);
+  if (n < 3) return std::nan("");
+  std::vector<double> t0(n, std::nan("")), t1(n, std::nan(""));
+  auto first_forward = [](const LineCounts& line, std::vector<double>& t) {
+    for (const LineCrossing& x : line.crossings)
+      if (x.direction == +1 && std::isnan(t[x.pedestrian])) t[x.pedestrian] = x.time_s;
+  };
+  first_forward(a, t0);
+  first_forward(b, t1);
+  std::vector<std::pair<double, double>> by_order;  // (first crossing, transit / free transit)
+  for (std::size_t k = 0; k < n; ++k) {
+    if (std::isnan(t0[k]) || std::isnan(t1[k])) return std::nan("");
+    by_order.push_back({t0[k], (t1[k] - t0[k]) * run.pedestrians[k].v0 / free_length});
+  }
+  std::sort(by_order.begin(), by_order.end());
+  const std::size_t third = n / 3;
+  double middle = 0.0, last = 0.0;
+  for (std::size_t k = third; k < 2 * third; ++k) middle += by_order[k].second;
+  for (std::size_t k = n - third; k < n; ++k) last += by_order[k].second;
+  return last / middle;
 }
 
 }  // namespace pedroute

@@ -4,6 +4,7 @@
 // diagnostics and `pedroute verify`.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "sim/simulation.hpp"
@@ -15,5 +16,12 @@ std::vector<double> crossing_times(const LineCounts& line, int direction = +1);
 // Steady flow [P/s] between the 10th and 90th percentile crossing; NaN with fewer than 10
 // crossings or when they all happen at one instant.
 double steady_flow(const std::vector<double>& sorted_times);
+
+// A queue between two counting lines, read as delay (RiMEA 12's "no jam at the exit"): pedestrians
+// ordered by their crossing of `from`, each one's transit to `to` over its free transit
+// (`free_length` / v0); the last third's mean over the middle third's. A queue growing between the
+// lines makes the late third wait longer (> 1); unlike a flow difference, the spread of free speeds
+// alone does not raise it. the first forward crossing counts; NaN unless every pedestrian crossed both lines.
+double late_over_middle_transit(const RunResult& run, std::size_t from, std::size_t to, double free_length);
 
 }  // namespace pedroute

@@ -1,5 +1,8 @@
 // RiMEA test 12: two bottlenecks in series (room → corridor → room → exit); the corridor limits the
 // flow, so no jam may form at the second room's exit.
+#include <algorithm>
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "verify/figures.hpp"
@@ -20,22 +23,29 @@ TestResult rimea_12_bottlenecks(const TestContext& ctx) {
                          "1 m into a second room 10 m x 10 m and out through its 1 m exit (room sizes ours; corridor end "
                          "and exit at x = 19 and 29 m, both 1 m wide, as JuPedSim's test measures them). {} seed(s).",
                          count, seeds);
-  r.criterion = "Guideline: a jam forms before the corridor, none at the second room's exit. Our numeric reading (flow "
-                "conservation: a jam at the exit means it passes less than the corridor delivers): steady flow "
-                "through the exit >= steady flow out of the corridor - 0.05 P/s (the tolerance of JuPedSim's test, "
-                "whose inequality is written the other way round, J_corridor >= J_exit).";
+  r.criterion = "Guideline: a jam forms before the corridor, none at the second room's exit. Our numeric reading: a "
+                "jam at the exit is a queue that grows while the crowd discharges, so it delays the later "
+                "pedestrians more. Pedestrians in the order they leave the corridor; each one's transit from the "
+                "corridor's end to the exit line over its free transit (10.2 m / v0); the last third's mean over the "
+                "middle third's <= 1.15 in every seed (the validation test shows a 0.5 m exit, which jams, at "
+                "1.4). The steady flows at both lines are reported beside it.";
   const World world = ctx.scenario("rimea-12", room_corridor_room(count, "rimea-12"), r.scenarios);
-  double j_corridor = 0.0, j_exit = 0.0;
+  double j_corridor = 0.0, j_exit = 0.0, worst_delay = 0.0;
   PathRecorder paths(10);
   std::vector<int> groups;
   for (int seed = 1; seed <= seeds; ++seed) {
     const RunResult run = ctx.run(world, static_cast<std::uint64_t>(seed), seed == 1 ? &paths : nullptr);
     j_corridor += steady_flow(crossing_times(run.lines[0])) / seeds;
     j_exit += steady_flow(crossing_times(run.lines[1])) / seeds;
+    const double delay = late_over_middle_transit(run, 0, 1, 29.1 - 18.9);
+    worst_delay = std::isnan(delay) ? INFINITY : std::max(worst_delay, delay);
     if (seed == 1) groups = groups_of(run);
   }
-  r.notes.push_back(fmt::format("steady flow: corridor {:.3f} P/s, exit {:.3f} P/s", j_corridor, j_exit));
-  r.checks.push_back(make_check("exit flow minus corridor flow", j_exit - j_corridor, -0.05, INFINITY, "P/s"));
+  r.notes.push_back(fmt::format("steady flow (10th-90th percentile crossing): corridor {:.3f} P/s, exit {:.3f} P/s "
+                                "({:+.1f} %; the exit's window also holds the spread of free speeds over the second "
+                                "room, docs/simulation.md)",
+                                j_corridor, j_exit, 100.0 * (j_exit / j_corridor - 1.0)));
+  r.checks.push_back(make_check("late / middle third's transit to the exit (worst seed)", worst_delay, -INFINITY, 1.15, ""));
   render_paths(ctx.figure_path("rimea-12.png"), world.input.geometry, paths.paths(), groups, "rimea-12: paths (seed 1)");
   r.figures.push_back(TestContext::figure_ref("rimea-12.png"));
   r.verdict = verdict_of(r.checks);

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "render/figures.hpp"
+#include "sim/placement_error.hpp"
 #include "verify/layouts.hpp"
 #include "verify/statistics.hpp"
 #include "verify/tests.hpp"
@@ -62,6 +63,9 @@ TestResult rimea_4_fundamental_diagram(const TestContext& ctx) {
       }
     } catch (const ScenarioError& e) {
       r.notes.push_back(fmt::format("set density {:g} P/m2 not reached: {}", rho, e.reason()));
+      continue;
+    } catch (const PlacementError& e) {  // past the bodies' packing limit: found when the run places them
+      r.notes.push_back(fmt::format("set density {:g} P/m2 not reached: {}", rho, e.what()));
       continue;
     }
     r.notes.push_back(fmt::format("set {:g}: measured {:.2f} P/m2, {:.3f} m/s, Weidmann {:.3f} m/s ({:+.0f} %)", rho, d, v,

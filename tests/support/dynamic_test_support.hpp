@@ -12,11 +12,8 @@ namespace pedroute::test {
 inline DistanceField static_field(const Geometry& g, const Polygon& target, const GridSettings& gs) {
   const Grid grid = rasterise(g, gs.cell_size);
   FastMarchingOptions opt;
-  std::vector<double> speed;
-  if (gs.wall_penalty) {
-    speed = wall_penalty_speed(grid, wall_segments(g), gs.wall_penalty_range, gs.wall_penalty_min_speed);
-    opt.speed = speed;
-  }
+  const std::vector<double> speed = static_field_speed(grid, wall_segments(g), gs);  // empty: F = 1
+  opt.speed = speed;
   return distance_to(grid, target, opt);
 }
 

@@ -105,6 +105,9 @@ inline double line_flow(const RunResult& r, std::size_t line = 0) {
   return std::isnan(q) ? 0.0 : q;
 }
 
+// RiMEA 12 layout's late/middle transit ratio between its corridor and exit lines (12.5 m apart).
+inline double late_over_middle_transit(const RunResult& r) { return pedroute::late_over_middle_transit(r, 0, 1, 12.5); }
+
 // Calls fn on every step's view.
 class EveryStep final : public FrameSink {
  public:

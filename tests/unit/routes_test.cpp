@@ -69,7 +69,7 @@ RouteSet routes_for(const Geometry& g, bool wall_penalty, double band_width = 2.
   RouteGeneratorOptions options;
   if (wall_penalty) {
     const std::vector<Segment> walls = wall_segments(g);
-    speed = wall_penalty_speed(grid, walls, 0.5, 0.5);
+    speed = wall_penalty_speed(grid, walls, WallPenalty{});
     options.speed = speed;
   }
   return generate_routes(g, grid, s, options);
@@ -195,7 +195,7 @@ void check_invariants(const Geometry& g, double h, bool whole_origin_on_shortest
   std::vector<double> speed;
   if (wall_penalty) {
     const std::vector<Segment> walls = wall_segments(g);
-    speed = wall_penalty_speed(grid, walls, 0.5, 0.5);
+    speed = wall_penalty_speed(grid, walls, WallPenalty{});
     options.speed = speed;
   }
   const RouteSet r = generate_routes(g, grid, settings, options);
@@ -298,7 +298,7 @@ TEST_P(RoutesArtifacts, ShortestRouteThroughAreasFollowsTheDirectPath) {
   RouteGeneratorOptions options;
   if (GetParam()) {
     const std::vector<Segment> walls = wall_segments(g);
-    speed = wall_penalty_speed(grid, walls, 0.5, 0.5);
+    speed = wall_penalty_speed(grid, walls, WallPenalty{});
     options.speed = speed;
   }
   const RouteSet r = generate_routes(g, grid, RouteGeneratorSettings{}, options);

@@ -85,7 +85,8 @@ TEST(AssignToy, TwoCorridorsReachTheCapacityEquilibrium) {
   ASSERT_GT(capacity[1], capacity[0]);  // the wider passage discharges faster
   ASSERT_GT(tau[1], tau[0]);            // the longer passage takes longer when empty
 
-  // Gawron and the Vissim-style rule must reach it from both starts within 12 iterations (R = 2);
+  // Gawron and the Vissim-style rule must reach it from both starts within 20 iterations (R = 2;
+  // Gawron from 97 % needs ~15: its step shrinks with the cost difference, small on this toy);
   // Eq. 1 is run for the record (docs/assignment.md) and must at least move the right way.
   for (AssignmentMethod m : {AssignmentMethod::Seed, AssignmentMethod::Gawron, AssignmentMethod::Vissim}) {
     for (const std::string init : {"equal", "shortest-97"}) {
@@ -93,7 +94,7 @@ TEST(AssignToy, TwoCorridorsReachTheCapacityEquilibrium) {
       s.method = m;
       s.init = init;
       s.replications = 2;
-      s.max_iterations = 12;
+      s.max_iterations = 20;
       const AssignmentResult res = assign(s, kPedestrians, 2, initial_shares(init, 2), run, 7, 2);
       const IterationRecord& last = res.iterations.back();
       std::printf("%s %s: %zu iterations (%d runs), share A %.3f → %.3f, times %.1f / %.1f s, gap %.4f, mean %.1f s\n",

@@ -6,7 +6,8 @@
 //    speeds 1.4–2.0 P/(m·s) (lab bottlenecks: Seyfried et al. 2009, Kretz et al. 2006, Hoogendoorn &
 //    Daamen 2005); the flow rises linearly with the width (Kretz, Hengst & Vortisch 2008);
 //  * slow walkers still discharge: everyone at v0 = 0.75 m/s through a 1 m door ≥ 0.7 P/s;
-//  * RiMEA test 12 layout: the exit after the corridor forms no second jam.
+//  * RiMEA test 12 layout: the 1 m corridor carries ≥ 1.1 P/s (IMO's design value 1.3 P/(m·s) for
+//    corridors, less the IMO mix's slower free speeds), and the exit after it forms no second jam.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -88,8 +89,9 @@ TEST(SimBottleneck, SlowWalkersStillDischarge) {
 // room. A queue there would delay every later pedestrian more: the transit from the corridor line
 // to the exit line, relative to its free time 12.5 m / v0, would grow along the discharge. Asserted:
 // the last third's mean transit ratio exceeds the middle third's by at most 15 % in every seed; a
-// 0.5 m exit, which does jam, exceeds it on average. The flows at both
-// lines are printed; docs/simulation.md reports them against the RiMEA-12 flow bands (not met).
+// 0.5 m exit, which does jam, exceeds it on average. The corridor's flow is asserted (≥ 1.1 P/s on
+// average, no seed below 1.0); the exit's is printed: docs/simulation.md reports it against the
+// issue's "within 5 % of the corridor" (not met, and why).
 struct Rimea12 {
   Flow corridor, exit;
   // Late third's over middle third's mean transit ratio: largest and smallest over the seeds.
@@ -113,18 +115,10 @@ Rimea12 run_rimea12(double exit_w) {
     Flow& e = out.exit;
     c.mean += qc / kSeeds, c.lo = std::min(c.lo, qc), c.hi = std::max(c.hi, qc);
     e.mean += qe / kSeeds, e.lo = std::min(e.lo, qe), e.hi = std::max(e.hi, qe);
-    std::vector<double> t0(150), t1(150);
-    for (const auto& x : r.lines[0].crossings) t0[x.pedestrian] = x.time_s;  // one crossing each (count 150)
-    for (const auto& x : r.lines[1].crossings) t1[x.pedestrian] = x.time_s;
-    std::vector<std::pair<double, double>> by_order;  // (corridor time, transit / free transit)
-    for (int k = 0; k < 150; ++k) by_order.push_back({t0[k], (t1[k] - t0[k]) * r.pedestrians[k].v0 / 12.5});
-    std::sort(by_order.begin(), by_order.end());
-    double mid = 0.0, last = 0.0;
-    for (int k = 50; k < 100; ++k) mid += by_order[k].second / 50.0;
-    for (int k = 100; k < 150; ++k) last += by_order[k].second / 50.0;
-    out.worst_transit_growth = std::max(out.worst_transit_growth, last / mid);
-    out.least_transit_growth = std::min(out.least_transit_growth, last / mid);
-    out.mean_transit_growth += last / mid / kSeeds;
+    const double growth = test::late_over_middle_transit(r);
+    out.worst_transit_growth = std::max(out.worst_transit_growth, growth);
+    out.least_transit_growth = std::min(out.least_transit_growth, growth);
+    out.mean_transit_growth += growth / kSeeds;
   }
   std::printf("RiMEA 12, exit %.1f m: corridor %.3f P/s (seeds %.3f-%.3f), exit %.3f P/s (seeds %.3f-%.3f); "
               "late/middle transit ratio %.3f (seeds %.3f-%.3f)\n",
@@ -133,8 +127,11 @@ Rimea12 run_rimea12(double exit_w) {
   return out;
 }
 
-TEST(SimBottleneck, Rimea12NoSecondJamAtTheExit) {
-  EXPECT_LE(run_rimea12(1.0).worst_transit_growth, 1.15);
+TEST(SimBottleneck, Rimea12CorridorCarriesItsCapacityAndNoSecondJamAtTheExit) {
+  const Rimea12 one_metre = run_rimea12(1.0);
+  EXPECT_GE(one_metre.corridor.mean, 1.1);
+  EXPECT_GE(one_metre.corridor.lo, 1.0);
+  EXPECT_LE(one_metre.worst_transit_growth, 1.15);
   // The criterion sees a real second jam: a 0.5 m exit behind the 1 m corridor trips it (seed mean).
   EXPECT_GT(run_rimea12(0.5).mean_transit_growth, 1.15);
 }

@@ -1,0 +1,128 @@
+// The static field's wall penalty (spec §2) and its narrow-passage rule (docs/fields.md, "Wall
+// penalty"): against the linear profile the spec defines, the exact half-width of straight corridors,
+// and the eikonal equation's refraction (a ray in a laterally varying F bends towards the fast lane,
+// so a penalty across a whole passage steers everyone onto its centre line).
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "field/distance_field.hpp"
+#include "field/grid.hpp"
+#include "geometry/geometry.hpp"
+
+namespace pedroute {
+namespace {
+
+constexpr double kH = 0.05;
+
+Polygon rect(double x0, double y0, double x1, double y1) { return {{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}}; }
+
+// Room 6 × 6 m → corridor 8 m long, `width` wide, centred at y = 3 → room 6 × 6 m.
+Geometry room_corridor_room(double width) {
+  Geometry g;
+  g.walkable = {rect(0, 0, 6, 6), rect(5.9, 3 - 0.5 * width, 14.1, 3 + 0.5 * width), rect(14, 0, 20, 6)};
+  return g;
+}
+
+// Two rooms 6 × 6 m separated by a wall 0.3 m thick with a door of `width` centred at y = 3.
+Geometry door_in_thin_wall(double width) {
+  Geometry g;
+  g.walkable = {rect(0, 0, 12.3, 6)};
+  g.obstacles = {rect(6, 0, 6.3, 3 - 0.5 * width), rect(6, 3 + 0.5 * width, 6.3, 6)};
+  return g;
+}
+
+struct Fields {
+  Grid grid;
+  std::vector<double> distance, clearance, speed, old_speed;
+};
+
+Fields fields(const Geometry& g) {
+  Fields f;
+  f.grid = rasterise(g, kH);
+  const std::vector<Segment> walls = wall_segments(g);
+  f.distance = wall_distance(f.grid, walls, 1.0);
+  f.clearance = passage_clearance(f.grid, f.distance);
+  f.speed = wall_penalty_speed(f.grid, walls, WallPenalty{});
+  f.old_speed = wall_penalty_speed(f.grid, walls, WallPenalty{0.5, 0.5, true});
+  return f;
+}
+
+int cell_at(const Grid& grid, Vec2 p) {
+  return grid.spec.index(static_cast<int>((p.x - grid.spec.x0) / grid.spec.h),
+                         static_cast<int>((p.y - grid.spec.y0) / grid.spec.h));
+}
+
+// Inside a straight corridor the clearance is its half-width (to a cell), whatever the offset.
+TEST(WallPenalty, ClearanceInsideACorridorIsItsHalfWidth) {
+  for (double width : {0.8, 1.0, 1.5}) {
+    const Fields f = fields(room_corridor_room(width));
+    for (double x : {8.0, 10.0, 12.0})
+      for (double dy : {-0.3, -0.1, 0.0, 0.2}) {
+        if (std::abs(dy) > 0.5 * width - kH) continue;
+        const int c = cell_at(f.grid, {x, 3.0 + dy});
+        EXPECT_NEAR(f.clearance[c], 0.5 * width, kH) << "width " << width << " at " << x << ", " << dy;
+      }
+  }
+}
+
+// From a room, and from a door in a wall thinner than the door is wide, the ascent leaves into the
+// open: the clearance is the distance's cap.
+TEST(WallPenalty, RoomsAndDoorsInThinWallsAreOpen) {
+  const Fields corridor = fields(room_corridor_room(1.0));
+  EXPECT_DOUBLE_EQ(corridor.clearance[cell_at(corridor.grid, {1.0, 1.0})], 1.0);
+  EXPECT_DOUBLE_EQ(corridor.clearance[cell_at(corridor.grid, {5.9, 0.1})], 1.0);  // beside the corridor's mouth
+  const Fields door = fields(door_in_thin_wall(1.0));
+  for (double dy : {-0.4, 0.0, 0.3}) EXPECT_DOUBLE_EQ(door.clearance[cell_at(door.grid, {6.15, 3.0 + dy})], 1.0);
+}
+
+// Strength clamp((c − δ)/δ, 0, 1): none in a 1 m corridor, half in a 1.5 m one (F at the wall
+// 1 − 0.5·0.5), full in rooms and doors in thin walls, where F is the spec's linear profile.
+TEST(WallPenalty, StrengthFollowsThePassageWidth) {
+  const Fields narrow = fields(room_corridor_room(1.0));
+  for (double dy : {-0.45, -0.2, 0.0, 0.45}) EXPECT_DOUBLE_EQ(narrow.speed[cell_at(narrow.grid, {10.0, 3.0 + dy})], 1.0);
+  const Fields mid = fields(room_corridor_room(1.5));
+  const int at_wall = cell_at(mid.grid, {10.0, 3.0 - 0.75 + 0.5 * kH});  // centre 0.025 m from the wall
+  // The clearance is the half-width to a cell, so the strength to kH/δ.
+  EXPECT_NEAR(mid.speed[at_wall], 1.0 - 0.5 * 0.5 * (1.0 - 0.025 / 0.5), (kH / 0.5) * 0.5 * (1.0 - 0.025 / 0.5));
+  const Fields door = fields(door_in_thin_wall(1.0));
+  for (const Fields* f : {&narrow, &mid, &door})
+    for (int idx = 0; idx < f->grid.spec.size(); ++idx) {
+      if (!f->grid.walkable[idx]) continue;
+      const double own = 0.5 + 0.5 * std::min(f->distance[idx] / 0.5, 1.0);  // the spec's profile
+      EXPECT_DOUBLE_EQ(f->old_speed[idx], own);
+      ASSERT_GE(f->speed[idx], own - 1e-12);  // the rule only ever weakens the penalty
+      ASSERT_LE(f->speed[idx], 1.0);
+      if (f->clearance[idx] >= 1.0) {
+        ASSERT_DOUBLE_EQ(f->speed[idx], own);
+      }
+    }
+  for (double dy : {-0.45, 0.0, 0.45})
+    EXPECT_DOUBLE_EQ(door.speed[cell_at(door.grid, {6.15, 3.0 + dy})],
+                     door.old_speed[cell_at(door.grid, {6.15, 3.0 + dy})]);
+}
+
+// The reason for the rule. With the penalty across a whole 1 m corridor, the eikonal equation's
+// rays bend towards its centre line (Snell: cos θ / F is constant along a ray): someone walking
+// 0.25 m from the wall is sent obliquely inwards and two files merge into one. Without it the
+// direction in the corridor's body is along the axis, but for the slight pull of the far mouth's
+// penalty (a door in a thin wall keeps it), which grows within ~3 m of the mouth.
+TEST(WallPenalty, NoLateralSteeringInsideANarrowCorridor) {
+  const Geometry g = room_corridor_room(1.0);
+  const Fields f = fields(g);
+  const Polygon target = rect(19.5, 0, 20, 6);
+  FastMarchingOptions with_rule, without_rule;
+  with_rule.speed = f.speed;
+  without_rule.speed = f.old_speed;
+  const DistanceField a = distance_to(f.grid, target, with_rule), b = distance_to(f.grid, target, without_rule);
+  for (double x : {7.5, 8.5, 9.5, 10.5}) {
+    const Vec2 p{x, 3.0 - 0.25};  // where the right-hand file of two would walk
+    EXPECT_LT(std::abs(a.direction(p).y), 0.1) << x;
+    EXPECT_GT(b.direction(p).y, 0.5) << x;  // the old field: inwards, about 40° off the axis
+  }
+}
+
+}  // namespace
+}  // namespace pedroute
