@@ -186,16 +186,12 @@ std::vector<double> wall_penalty_speed(const Grid& grid, std::span<const Segment
   const std::vector<double> distance = wall_distance(grid, walls, penalty.in_narrow_passages ? range : 2.0 * range);
   const std::vector<double> clearance =
       penalty.in_narrow_passages ? std::vector<double>{} : passage_clearance(grid, distance);
-  const GridSpec& s = grid.spec;
-  std::vector<double> strength(s.size(), 1.0);
-  if (!clearance.empty())
-    for (int idx = 0; idx < s.size(); ++idx)
-      if (grid.walkable[idx]) strength[idx] = std::clamp((clearance[idx] - range) / range, 0.0, 1.0);
-  std::vector<double> speed(s.size(), 0.0);
-  for (int idx = 0; idx < s.size(); ++idx) {
+  std::vector<double> speed(grid.spec.size(), 0.0);
+  for (int idx = 0; idx < grid.spec.size(); ++idx) {
     if (!grid.walkable[idx]) continue;
     const double full = penalty.min_speed + (1.0 - penalty.min_speed) * std::clamp(distance[idx] / range, 0.0, 1.0);
-    speed[idx] = strength[idx] * full + (1.0 - strength[idx]);
+    const double strength = clearance.empty() ? 1.0 : std::clamp((clearance[idx] - range) / range, 0.0, 1.0);
+    speed[idx] = strength * full + (1.0 - strength);  // = full exactly at strength 1
   }
   return speed;
 }

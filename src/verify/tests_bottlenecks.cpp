@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "geometry/geometry.hpp"
 #include "verify/figures.hpp"
 #include "verify/layouts.hpp"
 #include "verify/recorder.hpp"
@@ -30,6 +31,8 @@ TestResult rimea_12_bottlenecks(const TestContext& ctx) {
                 "middle third's <= 1.15 in every seed (the validation test shows a 0.5 m exit, which jams, at "
                 "1.4). The steady flows at both lines are reported beside it.";
   const World world = ctx.scenario("rimea-12", room_corridor_room(count, "rimea-12"), r.scenarios);
+  const std::vector<CountingLine>& lines = world.input.geometry.lines;
+  const double free_length = lines[1].segment.a.x - lines[0].segment.a.x;  // both lines run across the x axis
   double j_corridor = 0.0, j_exit = 0.0, worst_delay = 0.0;
   PathRecorder paths(10);
   std::vector<int> groups;
@@ -37,7 +40,7 @@ TestResult rimea_12_bottlenecks(const TestContext& ctx) {
     const RunResult run = ctx.run(world, static_cast<std::uint64_t>(seed), seed == 1 ? &paths : nullptr);
     j_corridor += steady_flow(crossing_times(run.lines[0])) / seeds;
     j_exit += steady_flow(crossing_times(run.lines[1])) / seeds;
-    const double delay = late_over_middle_transit(run, 0, 1, 29.1 - 18.9);
+    const double delay = late_over_middle_transit(run, 0, 1, free_length);
     worst_delay = std::isnan(delay) ? INFINITY : std::max(worst_delay, delay);
     if (seed == 1) groups = groups_of(run);
   }

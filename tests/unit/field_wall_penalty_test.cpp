@@ -1,5 +1,5 @@
-// The static field's wall penalty (spec §2) and its narrow-passage rule (docs/fields.md, "Wall
-// penalty"): against the linear profile the spec defines, the exact half-width of straight corridors,
+// The static field's wall penalty (spec §2) and its narrow-passage rule (docs/simulation.md, "The
+// wall penalty in narrow passages"): against the linear profile the spec defines, the exact half-width of straight corridors,
 // and the eikonal equation's refraction (a ray in a laterally varying F bends towards the fast lane,
 // so a penalty across a whole passage steers everyone onto its centre line).
 #include <algorithm>

@@ -24,22 +24,23 @@ namespace {
 constexpr int kSeeds = 10;
 constexpr double kWidths[] = {0.8, 1.2, 1.6, 2.0, 2.4};
 
-struct Flow {
+// A value's mean over the kSeeds seeds and its range.
+struct OverSeeds {
   double mean = 0.0, lo = 1e9, hi = 0.0;
+  void add(double v) { mean += v / kSeeds, lo = std::min(lo, v), hi = std::max(hi, v); }
 };
 
 // Flow at counting line `line` over kSeeds seeds; every run must empty the scenario.
-Flow mean_flow(const Scenario& sc, std::size_t line, int count) {
+OverSeeds mean_flow(const Scenario& sc, std::size_t line, int count) {
   const World world = build_world(sc);
-  Flow f;
+  OverSeeds f;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     RunOptions o;
     o.seed = static_cast<std::uint64_t>(seed);
     const RunResult r = simulate(world, o);
     EXPECT_FALSE(r.timed_out);
     EXPECT_EQ(r.lines[line].forward, count);
-    const double q = test::line_flow(r, line);
-    f.mean += q / kSeeds, f.lo = std::min(f.lo, q), f.hi = std::max(f.hi, q);
+    f.add(test::line_flow(r, line));
   }
   return f;
 }
@@ -51,7 +52,7 @@ void check_door_widths(const char* mix, double lo, double hi) {
   for (double width : kWidths) {
     Scenario sc = test::room_with_door(12.0, 10.0, width, 200);
     if (mix) sc.demand[0].mix = {{mix, 1.0}};
-    const Flow f = mean_flow(sc, 0, 200);
+    const OverSeeds f = mean_flow(sc, 0, 200);
     std::printf("%s, door %.1f m: specific flow %.3f P/(m s) (seeds %.3f-%.3f)\n", mix ? mix : "IMO 30-50", width,
                 f.mean / width, f.lo / width, f.hi / width);
     EXPECT_GE(f.mean / width, lo) << "width " << width;
@@ -80,7 +81,7 @@ TEST(SimBottleneck, SlowWalkersStillDischarge) {
   Scenario sc = test::room_with_door(10.0, 8.0, 1.0, 150);
   test::add_fixed_speed_type(sc, "v0.75", 0.75);
   sc.demand[0].mix = {{"v0.75", 1.0}};
-  const Flow f = mean_flow(sc, 0, 150);
+  const OverSeeds f = mean_flow(sc, 0, 150);
   std::printf("v0 0.75 m/s, door 1.0 m: flow %.3f P/s (seeds %.3f-%.3f)\n", f.mean, f.lo, f.hi);
   EXPECT_GE(f.mean, 0.7);
 }
@@ -93,9 +94,8 @@ TEST(SimBottleneck, SlowWalkersStillDischarge) {
 // average, no seed below 1.0); the exit's is printed: docs/simulation.md reports it against the
 // issue's "within 5 % of the corridor" (not met, and why).
 struct Rimea12 {
-  Flow corridor, exit;
-  // Late third's over middle third's mean transit ratio: largest and smallest over the seeds.
-  double worst_transit_growth = 0.0, least_transit_growth = 1e9, mean_transit_growth = 0.0;
+  OverSeeds corridor, exit;
+  OverSeeds transit_growth;  // late third's over middle third's mean transit ratio
 };
 
 Rimea12 run_rimea12(double exit_w) {
@@ -110,20 +110,14 @@ Rimea12 run_rimea12(double exit_w) {
     EXPECT_EQ(r.lines[0].forward, 150);
     EXPECT_EQ(r.lines[1].forward, 150);
     if (r.lines[0].forward != 150 || r.lines[1].forward != 150) continue;
-    const double qc = test::line_flow(r, 0), qe = test::line_flow(r, 1);
-    Flow& c = out.corridor;
-    Flow& e = out.exit;
-    c.mean += qc / kSeeds, c.lo = std::min(c.lo, qc), c.hi = std::max(c.hi, qc);
-    e.mean += qe / kSeeds, e.lo = std::min(e.lo, qe), e.hi = std::max(e.hi, qe);
-    const double growth = test::late_over_middle_transit(r);
-    out.worst_transit_growth = std::max(out.worst_transit_growth, growth);
-    out.least_transit_growth = std::min(out.least_transit_growth, growth);
-    out.mean_transit_growth += growth / kSeeds;
+    out.corridor.add(test::line_flow(r, 0));
+    out.exit.add(test::line_flow(r, 1));
+    out.transit_growth.add(test::late_over_middle_transit(r));
   }
   std::printf("RiMEA 12, exit %.1f m: corridor %.3f P/s (seeds %.3f-%.3f), exit %.3f P/s (seeds %.3f-%.3f); "
               "late/middle transit ratio %.3f (seeds %.3f-%.3f)\n",
               exit_w, out.corridor.mean, out.corridor.lo, out.corridor.hi, out.exit.mean, out.exit.lo, out.exit.hi,
-              out.mean_transit_growth, out.least_transit_growth, out.worst_transit_growth);
+              out.transit_growth.mean, out.transit_growth.lo, out.transit_growth.hi);
   return out;
 }
 
@@ -131,9 +125,9 @@ TEST(SimBottleneck, Rimea12CorridorCarriesItsCapacityAndNoSecondJamAtTheExit) {
   const Rimea12 one_metre = run_rimea12(1.0);
   EXPECT_GE(one_metre.corridor.mean, 1.1);
   EXPECT_GE(one_metre.corridor.lo, 1.0);
-  EXPECT_LE(one_metre.worst_transit_growth, 1.15);
+  EXPECT_LE(one_metre.transit_growth.hi, 1.15);
   // The criterion sees a real second jam: a 0.5 m exit behind the 1 m corridor trips it (seed mean).
-  EXPECT_GT(run_rimea12(0.5).mean_transit_growth, 1.15);
+  EXPECT_GT(run_rimea12(0.5).transit_growth.mean, 1.15);
 }
 
 }  // namespace
