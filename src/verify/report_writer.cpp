@@ -74,7 +74,8 @@ void write_verification_report(const VerifyOptions& options, const VerifySummary
     for (const std::string& f : r.figures) report.figure(f, r.id + ", " + r.title + " (" + f + ")");
     std::string files;
     for (const std::string& s : r.scenarios) files += (files.empty() ? "`" : ", `") + s + "`";
-    report.paragraph("Scenarios: " + files + ".");
+    // A test that runs the model alone (rimea-16's ring) has no scenario to list; its layout says so.
+    if (!files.empty()) report.paragraph("Scenarios: " + files + ".");
   }
   write_file_atomically(options.out / "report.md", report.markdown());
   write_file_atomically(options.out / "report.html", report.html(options.out));

@@ -27,7 +27,7 @@ VerifySummary run_verification(const VerifyOptions& options) {
       {"imo-4", one(imo_4_exit_flow)},              {"rimea-9/imo-9", rimea_9_imo_9_large_room},
       {"rimea-10", one(rimea_10_assigned_exits)},   {"imo-10", one(imo_10_assigned_exits)},
       {"rimea-11", one(rimea_11_route_choice)},     {"rimea-12", one(rimea_12_bottlenecks)},
-      {"rimea-15", one(rimea_15_crowd_corner)},
+      {"rimea-15", one(rimea_15_crowd_corner)},     {"rimea-16", one(rimea_16_single_file)},
       {"imo-8", one(imo_8_counterflow)},            {"bottleneck", one(bottleneck_band)},
   };
   VerifySummary summary;

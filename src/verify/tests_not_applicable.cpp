@@ -15,11 +15,6 @@ std::vector<TestResult> not_applicable_tests() {
                      "only to document the sensitivity, with no criterion."),
       not_applicable("rimea-13", "RiMEA 3.0.0, test 13", "Congestion in front of a staircase", stairs),
       not_applicable("rimea-14", "RiMEA 3.0.0, test 14", "Choice of route across levels", stairs),
-      not_applicable("rimea-16", "RiMEA 4.1.1, test 16", "Fundamental diagram of single-file movement",
-                     "Added in RiMEA 4: speed against line density in a ring or a long narrow corridor, to lie within "
-                     "the 10-90 % percentile band of single-file experiments that RiMEA distributes as a separate "
-                     "data file. That band is not available to this project (no offline copy), and the simulator "
-                     "has no periodic boundary; not implemented, nothing is claimed."),
       not_applicable("imo-2", "IMO MSC.1/Circ.1533, Annex 3, test 2", "Walking speed up a staircase", stairs),
       not_applicable("imo-3", "IMO MSC.1/Circ.1533, Annex 3, test 3", "Walking speed down a staircase", stairs),
       not_applicable("imo-11", "IMO MSC.1/Circ.1533, Annex 3, test 11", "Staircase", stairs),

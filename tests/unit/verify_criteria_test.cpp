@@ -1,18 +1,53 @@
 // The verification suite's criteria helpers against independent values: the Kolmogorov–Smirnov
 // distance of samples whose value is known analytically, its tabulated critical values, Weidmann's
 // relation at its end points, flows of evenly spaced crossings, interval checks and verdicts, and
-// the wall-crossing recorder on a hand-made step through a wall.
+// the wall-crossing recorder on a hand-made step through a wall, and the single-file band against the
+// data file it is copied from.
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "verify/recorder.hpp"
+#include "verify/single_file_band.hpp"
 #include "verify/statistics.hpp"
 #include "verify/verdict.hpp"
 
 namespace pedroute::verify {
 namespace {
+
+TEST(VerifySingleFile, BandIsTheDataFileAndOrdered) {
+  // The compiled band is docs/data/rimea16-band.csv, row for row (scripts/rimea16_band writes it).
+  std::ifstream in(std::string(PEDROUTE_SOURCE_DIR) + "/docs/data/rimea16-band.csv");
+  ASSERT_TRUE(in.good());
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line[0] == 'r') continue;
+    std::stringstream cells(line);
+    std::vector<double> row;
+    for (std::string c; std::getline(cells, c, ',');) row.push_back(std::stod(c));
+    rows.push_back(row);
+  }
+  const auto band = single_file_band();
+  ASSERT_EQ(band.size(), rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    ASSERT_EQ(rows[k].size(), 6u);
+    EXPECT_DOUBLE_EQ(band[k].rho_min, rows[k][0]);
+    EXPECT_DOUBLE_EQ(band[k].rho_max, rows[k][1]);
+    EXPECT_DOUBLE_EQ(band[k].v10, rows[k][3]);
+    EXPECT_DOUBLE_EQ(band[k].v50, rows[k][4]);
+    EXPECT_DOUBLE_EQ(band[k].v90, rows[k][5]);
+    EXPECT_LE(band[k].v10, band[k].v50);
+    EXPECT_LE(band[k].v50, band[k].v90);
+    EXPECT_GE(rows[k][2], 50.0);  // points in the bin
+    if (k > 0) {
+      EXPECT_DOUBLE_EQ(band[k].rho_min, band[k - 1].rho_max);  // contiguous bins
+    }
+  }
+}
 
 TEST(VerifyStatistics, KsDistanceOfMidpointQuantilesIsHalfOverN) {
   // Samples at (i + 0.5)/n against U(0, 1): the empirical CDF steps straddle the CDF by 1/(2n).

@@ -48,6 +48,22 @@ TEST(SimFundamentalDiagram, PeriodicCorridorLoneWalkerKeepsFreeSpeed) {
   EXPECT_NEAR(f.density, 1.0 / 180.0, 1e-12);
   // Only the zero-mean noise disturbs it: within 3 % of v0.
   EXPECT_NEAR(f.speed, 1.34, 0.04);
+  EXPECT_EQ(f.slowest_v0, 1.34);
+}
+
+// verify's rimea-16 rings (docs/verification.md): with the model's noise, a file of discs (R 0.20–0.25
+// m) stays one file in a 0.55 m corridor but staggers into two in the experiments' 0.8 m, where two
+// centres fit side by side 0.4 m apart; staggered, it carries more speed at the same line density.
+TEST(SimFundamentalDiagram, OneFileNeedsANarrowRing) {
+  test::PeriodicCorridor narrow;
+  narrow.length_m = 30.0, narrow.width_m = 0.55;
+  test::PeriodicCorridor wide = narrow;
+  wide.width_m = 0.8;
+  const test::FdPoint n = test::periodic_fd(1.5 / narrow.width_m, 1, SocialForceParams{}, narrow);
+  const test::FdPoint w = test::periodic_fd(1.5 / wide.width_m, 1, SocialForceParams{}, wide);
+  EXPECT_LT(n.axis_offset_m, 0.05);  // one file: centres near the axis
+  EXPECT_GT(w.axis_offset_m, 0.15);  // two files 0.3–0.4 m apart: centres about 0.2 m off the axis
+  EXPECT_GT(w.speed, n.speed + 0.05);
 }
 
 // Single file against the model's own stationary relation (the 1-D analysis of Kretz, Lohmiller &

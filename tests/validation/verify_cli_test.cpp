@@ -52,10 +52,12 @@ TEST(VerifyCli, QuickRunReportsEveryTestConsistently) {
   std::set<std::string> expected = {"bottleneck"};
   for (int k = 1; k <= 16; ++k) expected.insert("rimea-" + std::to_string(k));
   for (int k = 1; k <= 11; ++k) expected.insert("imo-" + std::to_string(k));
-  // No test fails but the known one: rimea-4 is the fundamental diagram's documented deviation (+33 %
-  // at 3 P/m², docs/simulation.md, "Open problems"). A model change that fails any other guideline
-  // test must not land unnoticed; rimea-4 passing would be welcome.
-  const std::set<std::string> known_failures = {"rimea-4"};
+  // No test fails but the known ones: rimea-4 and rimea-16 are the fundamental diagram's documented
+  // deviations (+33 % at 3 P/m²; a file faster than the experiments above 1.4 P/m and led by
+  // Weidmann's slowest walkers below 0.6 P/m; docs/simulation.md, "Open problems", and
+  // docs/verification.md). A model change that fails any other guideline test must not land
+  // unnoticed; either of them passing would be welcome.
+  const std::set<std::string> known_failures = {"rimea-4", "rimea-16"};
   std::set<std::string> seen;
   int failed = 0, passed = 0;
   std::size_t figures = 0;
@@ -90,8 +92,14 @@ TEST(VerifyCli, QuickRunReportsEveryTestConsistently) {
       for (const json& c : t["checks"]) judged += c["what"].get<std::string>().starts_with("speed at ") ? 1 : 0;
       EXPECT_EQ(judged, 4);
     }
+    // rimea-16 judges each of its quick line densities (0.5, 1.1, 1.5, 1.9 P/m) in the band's bin.
+    if (id == "rimea-16") {
+      EXPECT_EQ(t["checks"].size(), 4u);
+    }
     EXPECT_FALSE(t["figures"].empty()) << id;
-    EXPECT_FALSE(t["scenarios"].empty()) << id;
+    // Every test writes the scenarios it ran, except rimea-16's ring: the model alone in a periodic
+    // corridor, which the scenario format cannot express (docs/verification.md).
+    EXPECT_EQ(t["scenarios"].empty(), id == "rimea-16") << id;
     for (const json& f : t["figures"]) {
       EXPECT_TRUE(std::filesystem::exists(out / f.get<std::string>())) << f;
       ++figures;

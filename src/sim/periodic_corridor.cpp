@@ -1,0 +1,77 @@
+#include "sim/periodic_corridor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "model/random.hpp"
+#include "model/social_force.hpp"
+
+namespace pedroute {
+
+FdPoint periodic_fd(double rho, std::uint64_t seed, const SocialForceParams& params, const PeriodicCorridor& c) {
+  const double L = c.length_m, W = c.width_m;
+  const double ghost = params.search_radius + 0.5;
+  ModelConfig config;
+  config.dt_s = c.dt_s;
+  config.seed = seed;
+  config.max_v0 = 2.5;
+  const Box box{{-ghost - 2.0, -0.5}, {L + ghost + 2.0, W + 0.5}};
+  // Walkable corridor on the right of each wall (wall_segments' orientation).
+  const WallIndex walls = model_wall_index({{{L + ghost + 1.0, 0.0}, {-ghost - 1.0, 0.0}}, {{-ghost - 1.0, W}, {L + ghost + 1.0, W}}},
+                                           box, {{params}}, config);
+  SocialForceModel model({params}, walls, box, config);
+  // Start: a jittered hexagonal lattice with N = ρ·L·W sites, rows along the corridor.
+  const int n = static_cast<int>(std::lround(rho * L * W));
+  const double spacing = std::sqrt(2.0 / (std::sqrt(3.0) * rho));
+  const double usable = std::max(W - 2.0 * c.radius_max, 0.0);
+  const int rows = std::max(1, static_cast<int>(std::lround(usable / (0.5 * std::sqrt(3.0) * spacing))) + 1);
+  const int per_row = (n + rows - 1) / rows;
+  const double ax = L / per_row, ay = rows > 1 ? usable / (rows - 1) : 0.0;
+  SplitMix64 rng(seed);
+  std::vector<int> id, type;
+  std::vector<Vec2> pos, vel, des;
+  std::vector<double> v0, radius;
+  for (int k = 0; k < n; ++k) {
+    const int row = k % rows, col = k / rows;
+    const double x = (col + 0.5 * (row % 2) + 0.2 * (rng.uniform() - 0.5)) * ax;
+    const double y = c.radius_max + row * ay + (rows > 1 ? 0.2 * ay * (rng.uniform() - 0.5) : 0.0) + (rows == 1 ? 0.5 * usable : 0.0);
+    id.push_back(k), type.push_back(0);
+    pos.push_back({std::fmod(x + L, L), std::clamp(y, 0.06, W - 0.06)});
+    vel.push_back({0.0, 0.0}), des.push_back({1.0, 0.0});
+    const double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();
+    const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.141592653589793 * u2);
+    v0.push_back(std::clamp(c.v0_mean + c.v0_sd * z, 0.3, 2.5));
+    radius.push_back(c.radius_min + (c.radius_max - c.radius_min) * rng.uniform());
+  }
+  // Real pedestrians first, then this step's ghosts (ids from n upwards, in a fixed order).
+  std::vector<int> gid, gtype;
+  std::vector<Vec2> gpos, gvel, gdes, npos, nvel;
+  std::vector<double> gv0, grad;
+  double speed_sum = 0.0, offset_sum = 0.0;
+  long samples = 0;
+  const long steps = std::lround((c.warmup_s + c.measure_s) / c.dt_s), warm = std::lround(c.warmup_s / c.dt_s);
+  for (long step = 0; step < steps; ++step) {
+    gid = id, gtype = type, gpos = pos, gvel = vel, gdes = des, gv0 = v0, grad = radius;
+    for (int k = 0; k < n; ++k) {
+      const double shift = pos[k].x < ghost ? L : (pos[k].x > L - ghost ? -L : 0.0);
+      if (shift == 0.0) continue;
+      gid.push_back(static_cast<int>(gid.size())), gtype.push_back(0);
+      gpos.push_back({pos[k].x + shift, pos[k].y}), gvel.push_back(vel[k]), gdes.push_back(des[k]);
+      gv0.push_back(v0[k]), grad.push_back(radius[k]);
+    }
+    npos.resize(gpos.size()), nvel.resize(gpos.size());
+    model.step({gid, gpos, gvel, gdes, gv0, grad, gtype}, step, {npos, nvel});
+    for (int k = 0; k < n; ++k) {
+      pos[k] = {std::fmod(npos[k].x + L, L), npos[k].y};
+      vel[k] = nvel[k];
+    }
+    if (step < warm) continue;
+    for (int k = 0; k < n; ++k) speed_sum += vel[k].x, offset_sum += std::abs(pos[k].y - 0.5 * W);
+    samples += n;
+  }
+  return {n / (L * W), speed_sum / static_cast<double>(samples), offset_sum / static_cast<double>(samples),
+          n > 0 ? *std::min_element(v0.begin(), v0.end()) : NAN};
+}
+
+}  // namespace pedroute

@@ -1,0 +1,92 @@
+// RiMEA test 16: the fundamental diagram of single-file movement. One file walks in a ring (the
+// periodic corridor of sim/periodic_corridor.hpp, as the experiments' oval); its steady speed at each
+// line density against the experiments' 10-90 % band (verify/single_file_band.hpp).
+#include <fmt/format.h>
+
+#include "render/figures.hpp"
+#include "sim/periodic_corridor.hpp"
+#include "verify/single_file_band.hpp"
+#include "verify/tests.hpp"
+
+namespace pedroute::verify {
+
+namespace {
+
+const SingleFileBin* bin_of(double line_density) {
+  for (const SingleFileBin& b : single_file_band())
+    if (line_density >= b.rho_min && line_density < b.rho_max) return &b;
+  return nullptr;
+}
+
+}  // namespace
+
+TestResult rimea_16_single_file(const TestContext& ctx) {
+  TestResult r;
+  r.id = "rimea-16";
+  r.guideline = "RiMEA 4.1.1, test 16";
+  r.title = "Fundamental diagram of single-file movement";
+  // The centres of the band's bins 0.2 P/m wide, up to what a file of these bodies (2R ≤ 0.5 m) holds.
+  const std::vector<double> set = ctx.quick() ? std::vector<double>{0.5, 1.1, 1.5, 1.9}
+                                              : std::vector<double>{0.5, 0.7, 0.9, 1.1, 1.3, 1.5, 1.7, 1.9, 2.1};
+  const int seeds = ctx.seeds(1, 3);
+  PeriodicCorridor ring;
+  ring.length_m = 30.0;
+  // The narrowest corridor the bodies can be placed in (2·R_max plus 0.05 m): in the experiments'
+  // 0.8 m the model's noise staggers the file into two (see the note below).
+  ring.width_m = 0.55;
+  // A file that cannot pass ends as one platoon behind its slowest walker; from a lattice start the
+  // fastest need up to a lap of relative motion (30 m at ~0.5 m/s) to close up, hence the long start.
+  ring.warmup_s = 120.0;
+  ring.measure_s = 60.0;
+  const SocialForceParams params;  // the reference tool's defaults, as in every scenario of the suite
+  r.layout = fmt::format("A ring of one file: a periodic corridor {:g} m long and {:g} m wide (the narrowest the bodies, "
+                         "R 0.20-0.25 m, can be placed in), Weidmann free speeds 1.34 +- 0.26 m/s, the model's default "
+                         "parameters; the steady speed (mean over everyone, {:g}-{:g} s after a lattice start) at the "
+                         "exact line density N/L; set line densities {} P/m, {} seed(s) each. The run is the model "
+                         "alone (no scenario file: the scenario format has no periodic boundary).",
+                         ring.length_m, ring.width_m, ring.warmup_s, ring.warmup_s + ring.measure_s,
+                         fmt::join(set, ", "), seeds);
+  r.criterion = "Guideline: speed against line density lies within the 10-90 % percentile band of single-file "
+                "experiments. Our numeric reading: at every set line density, the model's steady speed lies between "
+                "the experiments' 10th and 90th percentile of the 0.2 P/m bin it falls in. The band is derived from "
+                "the Juelich collection of single-file experiments, German adults walking normally "
+                "(docs/data/rimea16-band.csv, docs/verification.md).";
+  Series model{"model (ring)", {}, {}, false, 0}, p10{"experiments, 10 %", {}, {}, true, 1},
+      p50{"experiments, median", {}, {}, false, 1}, p90{"experiments, 90 %", {}, {}, true, 1};
+  for (double rho : set) {
+    const int n = static_cast<int>(std::lround(rho * ring.length_m));
+    double speed = 0.0, offset = 0.0, slowest = 0.0;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      const FdPoint p = periodic_fd(n / (ring.length_m * ring.width_m), static_cast<std::uint64_t>(seed), params, ring);
+      speed += p.speed / seeds, offset += p.axis_offset_m / seeds, slowest += p.slowest_v0 / seeds;
+    }
+    const double line_density = n / ring.length_m;
+    model.x.push_back(line_density), model.y.push_back(speed);
+    const SingleFileBin* b = bin_of(line_density);
+    r.notes.push_back(fmt::format("{:.2f} P/m: {:.3f} m/s (slowest free speed in the ring {:.2f} m/s, mean over seeds; centres {:.3f} m "
+                                  "from the axis on average); experiments {:.3f} / {:.3f} / {:.3f} m/s (10/50/90 %)",
+                                  line_density, speed, slowest, offset, b->v10, b->v50, b->v90));
+    r.checks.push_back(make_check(fmt::format("steady speed at {:.2f} P/m", line_density), speed, b->v10, b->v90, "m/s"));
+  }
+  // Why not the experiments' 0.8 m: there the file does not stay one (diagnostic, not judged).
+  PeriodicCorridor wide = ring;
+  wide.width_m = 0.8;
+  const FdPoint w = periodic_fd(1.5 / wide.width_m, 1, params, wide);
+  r.notes.push_back(fmt::format("diagnostic, the experiments' 0.8 m width at 1.5 P/m: {:.3f} m/s, centres {:.3f} m "
+                                "from the axis on average (one file would be about 0)",
+                                w.speed, w.axis_offset_m));
+  for (const SingleFileBin& b : single_file_band()) {
+    if (b.rho_min >= 2.4) break;
+    const double mid = 0.5 * (b.rho_min + b.rho_max);
+    p10.x.push_back(mid), p10.y.push_back(b.v10), p50.x.push_back(mid), p50.y.push_back(b.v50);
+    p90.x.push_back(mid), p90.y.push_back(b.v90);
+  }
+  render_plot(ctx.figure_path("rimea-16.png"), {model, p10, p50, p90},
+              {"rimea-16: single file, speed against line density", "line density [P/m]", "speed [m/s]", 900, 520,
+               true});
+  r.figures.push_back(TestContext::figure_ref("rimea-16.png"));
+  r.verdict = verdict_of(r.checks);
+  return r;
+}
+
+}  // namespace pedroute::verify
