@@ -74,6 +74,22 @@ void BM_WallPenaltySpeedCorridors(benchmark::State& state) {
 }
 BENCHMARK(BM_WallPenaltySpeedCorridors)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// Many walls: a 150 m × 150 m hall (1 M cells at 0.15 m) with a forest of square pillars 0.5 m wide
+// every `arg` m, 4 segments each (arg 3: 2500 pillars, 10 000 segments; arg 6: 625 pillars), with the
+// narrow-passage rule. The wall distance looks up nearby segments only, so the cost should follow the
+// cells, not cells × segments.
+void BM_WallPenaltySpeedPillars(benchmark::State& state) {
+  const double pitch = static_cast<double>(state.range(0));
+  Geometry g;
+  g.walkable.push_back({{{0, 0}, {150, 0}, {150, 150}, {0, 150}}, {}});
+  for (double x = 1.0; x + 0.5 < 150.0; x += pitch)
+    for (double y = 1.0; y + 0.5 < 150.0; y += pitch)
+      g.obstacles.push_back({{{x, y}, {x + 0.5, y}, {x + 0.5, y + 0.5}, {x, y + 0.5}}, {}});
+  state.counters["segments"] = static_cast<double>(wall_segments(g).size());
+  penalty_map(state, g, true);
+}
+BENCHMARK(BM_WallPenaltySpeedPillars)->Arg(6)->Arg(3)->Unit(benchmark::kMillisecond);
+
 // One Fast Marching solve on the same grids, for the ratio.
 void BM_FastMarchingHall(benchmark::State& state) {
   const Grid grid = rasterise(hall(static_cast<double>(state.range(0)), true), 0.15);

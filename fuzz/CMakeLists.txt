@@ -21,6 +21,7 @@ set(FUZZ_LIBRARY_SOURCES
   ${CMAKE_SOURCE_DIR}/src/dynamic/dynamic_settings.cpp
   ${CMAKE_SOURCE_DIR}/src/geometry/geometry.cpp
   ${CMAKE_SOURCE_DIR}/src/geometry/cleanup.cpp
+  ${CMAKE_SOURCE_DIR}/src/geometry/wall_index.cpp
   ${CMAKE_SOURCE_DIR}/src/field/grid.cpp
   ${CMAKE_SOURCE_DIR}/src/field/grid_size.cpp
   ${CMAKE_SOURCE_DIR}/src/field/reachable_cells.cpp

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "field/grid_size.hpp"
+#include "geometry/wall_index.hpp"
 
 namespace pedroute {
 namespace {
@@ -112,15 +113,27 @@ bool box_within(const Segment& w, Vec2 p, double reach) {
 
 }  // namespace
 
+namespace {
+
+// The grid's extent: every cell centre lies inside, so a wall index over it misses nothing.
+Box grid_box(const GridSpec& s) { return {{s.x0, s.y0}, {s.x0 + s.nx * s.h, s.y0 + s.ny * s.h}}; }
+
+}  // namespace
+
 std::vector<double> wall_distance(const Grid& grid, std::span<const Segment> walls, double cap) {
   const GridSpec& s = grid.spec;
   std::vector<double> distance(s.size(), 0.0);
+  // Only the segments within cap of a cell's bucket can be nearer than cap: the cost follows the
+  // cells, not cells × segments (a CAD plan has thousands). The minimum is the same as over all.
+  const WallIndex index({walls.begin(), walls.end()}, grid_box(s), std::max(cap, s.h), cap);
   for (int idx = 0; idx < s.size(); ++idx) {
     if (!grid.walkable[idx]) continue;
     const Vec2 c = s.centre(idx);
     double d = cap;
-    for (const Segment& w : walls)
+    for (int k : index.near(c)) {
+      const Segment& w = index.segment(k);
       if (box_within(w, c, d)) d = std::min(d, norm(closest_point(w, c) - c));
+    }
     distance[idx] = d;
   }
   return distance;
@@ -128,10 +141,12 @@ std::vector<double> wall_distance(const Grid& grid, std::span<const Segment> wal
 
 namespace {
 
-std::vector<Segment> walls_near(Vec2 p, std::span<const Segment> walls, double reach) {
+// The segments whose bounding box comes within `reach` of p, in segment order; `index` must hold
+// every segment within `reach` of p (its pad ≥ reach).
+std::vector<Segment> walls_near(Vec2 p, const WallIndex& index, double reach) {
   std::vector<Segment> near;
-  for (const Segment& w : walls)
-    if (box_within(w, p, reach)) near.push_back(w);
+  for (int k : index.near(p))
+    if (box_within(index.segment(k), p, reach)) near.push_back(index.segment(k));
   return near;
 }
 
@@ -182,6 +197,9 @@ std::vector<double> passage_clearance(const Grid& grid, std::span<const Segment>
   std::sort(order.begin(), order.end(), [&](int a, int b) {
     return distance[a] != distance[b] ? distance[a] > distance[b] : a < b;
   });
+  // Crest cells look for walls up to reach + level + h = 3·level + 2h from themselves (below).
+  const double crest_reach = 3.0 * top + 2.0 * s.h;
+  const WallIndex index({walls.begin(), walls.end()}, grid_box(s), std::max(crest_reach, s.h), crest_reach);
   auto cell_at = [&](Vec2 q) {
     const int i = static_cast<int>(std::floor((q.x - s.x0) / s.h)), j = static_cast<int>(std::floor((q.y - s.y0) / s.h));
     return grid.is_walkable(i, j) ? s.index(i, j) : -1;
@@ -210,7 +228,7 @@ std::vector<double> passage_clearance(const Grid& grid, std::span<const Segment>
     // beyond it; longer, it is a corridor, whose clearance is its half-width.
     const double level = distance[idx], step = 0.5 * s.h, reach = 2.0 * level + s.h;
     const Vec2 p = s.centre(idx);
-    const std::vector<Segment> near = walls_near(p, walls, reach + level + s.h);
+    const std::vector<Segment> near = walls_near(p, index, reach + level + s.h);
     const Vec2 u = axis_at(p, near);
     double length = 0.0, beyond = -1.0;
     for (const double sign : {-1.0, 1.0}) {

@@ -15,7 +15,7 @@
 #include "model/neighbours.hpp"
 #include "model/pair_forces.hpp"
 #include "model/parameters.hpp"
-#include "model/walls.hpp"
+#include "geometry/wall_index.hpp"
 
 namespace pedroute {
 

@@ -17,7 +17,7 @@
 #include "model/model_settings.hpp"
 #include "model/model_config.hpp"
 #include "model/parameters.hpp"
-#include "model/walls.hpp"
+#include "geometry/wall_index.hpp"
 #include "sim/demand.hpp"
 #include "sim/output_settings.hpp"
 

@@ -179,5 +179,40 @@ TEST(WallPenalty, SlantedCorridorKeepsItsHalfWidth) {
     }
 }
 
+// The wall distance looks segments up in a wall index (geometry/wall_index.hpp) instead of testing
+// all of them; it must give exactly the minimum over all segments. A hall with a scatter of slanted
+// pillars (octagons at odd angles, so segments of every direction cross bucket borders) against the
+// brute-force minimum, to the last bit, for a cap below and above the bucket-size rounding.
+TEST(WallPenalty, WallDistanceIsTheMinimumOverAllSegments) {
+  Geometry g;
+  g.walkable = {rect(0, 0, 23.7, 17.3)};
+  for (int k = 0; k < 40; ++k) {
+    const Vec2 c{1.5 + std::fmod(k * 5.37, 21.0), 1.5 + std::fmod(k * 3.11, 14.5)};
+    const double r = 0.2 + 0.05 * (k % 5), turn = 0.3 * k;
+    Polygon pillar;
+    for (int v = 0; v < 8; ++v)
+      pillar.outer.push_back({c.x + r * std::cos(turn + v * 0.7853981633974483), c.y + r * std::sin(turn + v * 0.7853981633974483)});
+    g.obstacles.push_back(pillar);
+  }
+  const Grid grid = rasterise(g, 0.1);
+  const std::vector<Segment> walls = wall_segments(g);
+  ASSERT_GT(walls.size(), 300u);
+  for (double cap : {0.5, 1.0, 2.35}) {
+    const std::vector<double> d = wall_distance(grid, walls, cap);
+    int compared = 0, capped = 0;
+    for (int idx = 0; idx < grid.spec.size(); ++idx) {
+      if (!grid.walkable[idx]) continue;
+      const Vec2 c = grid.spec.centre(idx);
+      double ref = cap;
+      for (const Segment& w : walls) ref = std::min(ref, norm(closest_point(w, c) - c));
+      ASSERT_EQ(d[idx], ref) << "cell " << idx << ", cap " << cap;
+      ++compared, capped += ref == cap;
+    }
+    EXPECT_GT(compared, 30000);
+    EXPECT_GT(capped, 0);              // some cells are farther than the cap ...
+    EXPECT_LT(capped, compared);       // ... and most are not
+  }
+}
+
 }  // namespace
 }  // namespace pedroute

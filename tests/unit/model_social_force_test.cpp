@@ -10,7 +10,7 @@
 #include "model/neighbours.hpp"
 #include "model/random.hpp"
 #include "model/social_force.hpp"
-#include "model/walls.hpp"
+#include "geometry/wall_index.hpp"
 
 namespace pedroute {
 namespace {

@@ -1,6 +1,8 @@
 // Wall segments bucketed on a uniform grid: each bucket lists every segment within `pad` of the
-// bucket's box, so a point in the bucket finds all segments within `pad` of itself there. Used for
-// the wall force (range wall_range) and for the hard no-crossing constraint (range = step length).
+// bucket's box (in segment order), so a point in the bucket finds all segments within `pad` of
+// itself there. Used for the wall force (range wall_range), the hard no-crossing constraint (range =
+// step length) and the static field's wall distance and passage clearance (field/grid.hpp). Points
+// outside `box` see the nearest boundary bucket's list only.
 #pragma once
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "model/walls.hpp"
+#include "geometry/wall_index.hpp"
 
 #include <algorithm>
 #include <cmath>
