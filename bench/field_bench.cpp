@@ -90,6 +90,20 @@ void BM_WallPenaltySpeedPillars(benchmark::State& state) {
 }
 BENCHMARK(BM_WallPenaltySpeedPillars)->Arg(6)->Arg(3)->Unit(benchmark::kMillisecond);
 
+// The walkable region's polygon algebra on the same pillar forests (wall_segments builds it once):
+// what a command with thousands of obstacles still spends per region (docs/performance.md).
+void BM_WallSegmentsPillars(benchmark::State& state) {
+  const double pitch = static_cast<double>(state.range(0));
+  Geometry g;
+  g.walkable.push_back({{{0, 0}, {150, 0}, {150, 150}, {0, 150}}, {}});
+  for (double x = 1.0; x + 0.5 < 150.0; x += pitch)
+    for (double y = 1.0; y + 0.5 < 150.0; y += pitch)
+      g.obstacles.push_back({{{x, y}, {x + 0.5, y}, {x + 0.5, y + 0.5}, {x, y + 0.5}}, {}});
+  for (auto _ : state) benchmark::DoNotOptimize(wall_segments(g));
+  state.counters["obstacles"] = static_cast<double>(g.obstacles.size());
+}
+BENCHMARK(BM_WallSegmentsPillars)->Arg(12)->Arg(6)->Arg(3)->Unit(benchmark::kMillisecond);
+
 // One Fast Marching solve on the same grids, for the ratio.
 void BM_FastMarchingHall(benchmark::State& state) {
   const Grid grid = rasterise(hall(static_cast<double>(state.range(0)), true), 0.15);

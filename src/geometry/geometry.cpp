@@ -277,15 +277,27 @@ std::string walkable_wkt(const Geometry& geometry) {
   return out.str();
 }
 
-bool polygon_within_walkable(const Geometry& geometry, const Polygon& inner) {
-  const BMulti region = walkable_region(geometry);
+struct WalkableRegion::Region {
+  BMulti polygons;
+};
+
+WalkableRegion::WalkableRegion(const Geometry& geometry) : region_(new Region{walkable_region(geometry)}) {}
+WalkableRegion::~WalkableRegion() = default;
+WalkableRegion::WalkableRegion(WalkableRegion&&) noexcept = default;
+WalkableRegion& WalkableRegion::operator=(WalkableRegion&&) noexcept = default;
+
+bool WalkableRegion::contains(const Polygon& inner) const {
   const BPolygon p = to_boost(inner);
   // Whatever of `inner` lies outside the region must be a sliver: thinner than the tolerance.
   BMulti outside;
-  bg::difference(p, region, outside);
+  bg::difference(p, region_->polygons, outside);
   for (const BPolygon& piece : outside)
     if (mean_width(from_boost(piece)) >= kGeometryTolerance_m) return false;
   return true;
+}
+
+bool polygon_within_walkable(const Geometry& geometry, const Polygon& inner) {
+  return WalkableRegion(geometry).contains(inner);
 }
 
 }  // namespace pedroute

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -95,5 +96,21 @@ std::string to_wkt(const Polygon& polygon);
 std::string walkable_wkt(const Geometry& geometry);
 // Is polygon `inner` inside the walkable region (within walkable, not overlapping obstacles)?
 bool polygon_within_walkable(const Geometry& geometry, const Polygon& inner);
+
+// The walkable region computed once, for many containment checks (every area of a scenario, every
+// candidate outline of the route generator): its polygon algebra costs more the more obstacles a
+// plan has, and is the same for each check.
+class WalkableRegion {
+ public:
+  explicit WalkableRegion(const Geometry& geometry);
+  ~WalkableRegion();
+  WalkableRegion(WalkableRegion&&) noexcept;
+  WalkableRegion& operator=(WalkableRegion&&) noexcept;
+  bool contains(const Polygon& inner) const;  // as polygon_within_walkable
+
+ private:
+  struct Region;
+  std::unique_ptr<Region> region_;
+};
 
 }  // namespace pedroute

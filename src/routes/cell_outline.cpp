@@ -189,10 +189,11 @@ std::vector<Polygon> cells_outline(const Geometry& geometry, const Grid& grid, s
   // Pull vertices next to walls in further until every piece is a valid polygon inside the walkable
   // region (an obstacle corner may poke between two vertices).
   std::vector<Polygon> polys;
+  const WalkableRegion region(geometry);
   for (double fraction : {0.5, 0.25, 0.1, 0.02}) {
     polys = outline_with(geometry, grid, in, levels, fraction);
     const bool ok = std::all_of(polys.begin(), polys.end(), [&](const Polygon& p) {
-      return polygon_problem(p).empty() && polygon_within_walkable(geometry, p);
+      return polygon_problem(p).empty() && region.contains(p);
     });
     if (ok) break;
   }

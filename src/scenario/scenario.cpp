@@ -244,10 +244,13 @@ ModelSettings parse_model(const Parser& P, const json& j, const std::string& ptr
   return m;
 }
 
-// polygon_within_walkable, with a failure of the polygon algebra reported at the area.
-bool area_within_walkable(const Parser& P, const Geometry& g, const Polygon& area, const std::string& ptr) {
+// Whether the area lies in the walkable region (computed at the first area, then kept), with a
+// failure of the polygon algebra reported at the area.
+bool area_within_walkable(const Parser& P, const Geometry& g, std::optional<WalkableRegion>& region,
+                          const Polygon& area, const std::string& ptr) {
   try {
-    return polygon_within_walkable(g, area);
+    if (!region) region.emplace(g);
+    return region->contains(area);
   } catch (const std::exception& e) {
     P.fail(ptr, fmt::format("cannot compare the area with the walkable region: {}", e.what()));
   }
@@ -269,6 +272,7 @@ Geometry parse_geometry(const Parser& P, const json& j, const std::string& ptr) 
   if (j.contains("areas")) {
     const std::string ap = join(ptr, "areas");
     P.array(j["areas"], ap);
+    std::optional<WalkableRegion> region;
     for (std::size_t i = 0; i < j["areas"].size(); ++i) {
       const json& aj = j["areas"][i];
       const std::string ip = join(ap, i);
@@ -279,7 +283,7 @@ Geometry parse_geometry(const Parser& P, const json& j, const std::string& ptr) 
       a.kind = *area_kind_from_string(
           P.choice(aj["kind"], join(ip, "kind"), {"origin", "destination", "intermediate", "measurement"}));
       a.polygon = P.polygon(aj["polygon"], join(ip, "polygon"));
-      if (!area_within_walkable(P, g, a.polygon, join(ip, "polygon")))
+      if (!area_within_walkable(P, g, region, a.polygon, join(ip, "polygon")))
         P.fail(join(ip, "polygon"), fmt::format("area '{}' is not inside the walkable area (it leaves the walkable "
                                                 "polygons or overlaps an obstacle)", a.name));
       g.areas.push_back(std::move(a));

@@ -165,5 +165,32 @@ TEST(GeometryCleanup, SnappedMovesNearVerticesExactlyOntoEarlierPolygons) {
   EXPECT_TRUE(same_ring(snapped({a, c})[1].outer, c.outer));
 }
 
+// snapped skips the earlier polygons whose box (grown by the tolerance) a vertex is outside of, so
+// that a plan of thousands of pillars does not compare every vertex with every vertex. The skip
+// must keep every match: a vertex just outside a polygon's box, within the tolerance of its corner
+// or edge, still snaps; the first match in polygon order still wins over a later one.
+TEST(GeometryCleanup, SnappedFindsMatchesJustOutsideAPolygonsBox) {
+  const double tol = kGeometryTolerance_m;
+  const Polygon far = rect(100, 100, 101, 101);  // first, nowhere near: skipped by its box
+  const Polygon a = rect(0, 0, 4, 4);
+  // Outside a's box by 0.6·tol diagonally off its corner (distance 0.85·tol): onto the corner.
+  // Outside by 0.5·tol beside its right edge: onto the edge.
+  const Polygon b{{{4 + 0.6 * tol, -0.6 * tol}, {8, 0}, {8, 4}, {4 + 0.5 * tol, 2}}, {}};
+  // A later polygon d with a vertex at b's far corner: matches b (order 2), not a later one.
+  const Polygon d{{{8 + 0.2 * tol, 4}, {12, 4}, {12, 8}}, {}};
+  const Polygon e{{{8 + 0.4 * tol, 4 + 0.1 * tol}, {12, 9}, {13, 9}}, {}};
+  const std::vector<Polygon> s = snapped({far, a, b, d, e});
+  EXPECT_EQ(s[2].outer[0].x, 4.0);
+  EXPECT_EQ(s[2].outer[0].y, 0.0);
+  EXPECT_EQ(s[2].outer[3].x, 4.0);
+  EXPECT_EQ(s[2].outer[3].y, 2.0);
+  ASSERT_EQ(s[1].outer.size(), a.outer.size() + 1);  // the T-junction is put into a's edge
+  EXPECT_EQ(s[3].outer[0].x, 8.0);
+  EXPECT_EQ(s[3].outer[0].y, 4.0);
+  EXPECT_EQ(s[4].outer[0].x, 8.0);  // b's corner, which comes before d's (now the same point)
+  EXPECT_EQ(s[4].outer[0].y, 4.0);
+  EXPECT_TRUE(same_ring(s[0].outer, far.outer));
+}
+
 }  // namespace
 }  // namespace pedroute
