@@ -78,13 +78,17 @@ BENCHMARK(BM_WallPenaltySpeedCorridors)->Arg(0)->Arg(1)->Unit(benchmark::kMillis
 // every `arg` m, 4 segments each (arg 3: 2500 pillars, 10 000 segments; arg 6: 625 pillars), with the
 // narrow-passage rule. The wall distance looks up nearby segments only, so the cost should follow the
 // cells, not cells × segments.
-void BM_WallPenaltySpeedPillars(benchmark::State& state) {
-  const double pitch = static_cast<double>(state.range(0));
+Geometry pillar_hall(double pitch) {
   Geometry g;
   g.walkable.push_back({{{0, 0}, {150, 0}, {150, 150}, {0, 150}}, {}});
   for (double x = 1.0; x + 0.5 < 150.0; x += pitch)
     for (double y = 1.0; y + 0.5 < 150.0; y += pitch)
       g.obstacles.push_back({{{x, y}, {x + 0.5, y}, {x + 0.5, y + 0.5}, {x, y + 0.5}}, {}});
+  return g;
+}
+
+void BM_WallPenaltySpeedPillars(benchmark::State& state) {
+  const Geometry g = pillar_hall(static_cast<double>(state.range(0)));
   state.counters["segments"] = static_cast<double>(wall_segments(g).size());
   penalty_map(state, g, true);
 }
@@ -93,12 +97,7 @@ BENCHMARK(BM_WallPenaltySpeedPillars)->Arg(6)->Arg(3)->Unit(benchmark::kMillisec
 // The walkable region's polygon algebra on the same pillar forests (wall_segments builds it once):
 // what a command with thousands of obstacles still spends per region (docs/performance.md).
 void BM_WallSegmentsPillars(benchmark::State& state) {
-  const double pitch = static_cast<double>(state.range(0));
-  Geometry g;
-  g.walkable.push_back({{{0, 0}, {150, 0}, {150, 150}, {0, 150}}, {}});
-  for (double x = 1.0; x + 0.5 < 150.0; x += pitch)
-    for (double y = 1.0; y + 0.5 < 150.0; y += pitch)
-      g.obstacles.push_back({{{x, y}, {x + 0.5, y}, {x + 0.5, y + 0.5}, {x, y + 0.5}}, {}});
+  const Geometry g = pillar_hall(static_cast<double>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(wall_segments(g));
   state.counters["obstacles"] = static_cast<double>(g.obstacles.size());
 }

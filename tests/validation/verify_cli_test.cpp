@@ -53,8 +53,8 @@ TEST(VerifyCli, QuickRunReportsEveryTestConsistently) {
   for (int k = 1; k <= 16; ++k) expected.insert("rimea-" + std::to_string(k));
   for (int k = 1; k <= 11; ++k) expected.insert("imo-" + std::to_string(k));
   // No test fails but the known ones: rimea-4 and rimea-16 are the fundamental diagram's documented
-  // deviations (+33 % at 3 P/m²; a file faster than the experiments above 1.4 P/m and led by
-  // Weidmann's slowest walkers below 0.6 P/m; docs/simulation.md, "Open problems", and
+  // deviations (+33 % at 3 P/m²; a file faster than the experiments at 1.3-1.9 P/m and led by
+  // Weidmann's slowest walkers at 0.5-0.7 P/m; docs/simulation.md, "Open problems", and
   // docs/verification.md). A model change that fails any other guideline test must not land
   // unnoticed; either of them passing would be welcome.
   const std::set<std::string> known_failures = {"rimea-4", "rimea-16"};
