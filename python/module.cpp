@@ -135,7 +135,7 @@ RunResultPy simulate_py(const Scenario& scenario, std::uint64_t seed, bool dynam
     options.dynamic_potential = dynamic_potential;
     options.trajectories = &recorder;
     result = simulate(world, options);
-    wkt = walkable_wkt(world.input.geometry);  // what `pedroute simulate` stores in its trajectory file
+    wkt = world.walkable_wkt;  // what `pedroute simulate` stores in its trajectory file
   }
   return RunResultPy(result, recorder, seed, std::move(wkt), dt, scenario.geometry.areas);
 }

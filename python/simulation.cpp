@@ -94,7 +94,7 @@ const RunResultPy& SimulationPy::result() {
     {
       py::gil_scoped_release release;
       r = running().finish();
-      wkt = walkable_wkt(world_->input.geometry);
+      wkt = world_->walkable_wkt;
     }
     result_.emplace(r, *recorder_, seed_, std::move(wkt), dt_s_, world_->input.geometry.areas);
     sim_.reset();

@@ -50,7 +50,7 @@ void add_simulate_command(CLI::App& app) {
     options.density_times_s = args->density_times.empty() ? s.output.density_times_s : args->density_times;
     std::unique_ptr<TrajectoryWriter> writer;
     if (s.output.trajectories && !args->no_trajectories) {
-      writer = std::make_unique<TrajectoryWriter>(out / "trajectories.sqlite", walkable_wkt(s.geometry), s.output.fps,
+      writer = std::make_unique<TrajectoryWriter>(out / "trajectories.sqlite", world.walkable_wkt, s.output.fps,
                                                   s.model.time_step_s, out / "trajectories.csv");
       options.trajectories = writer.get();
     }

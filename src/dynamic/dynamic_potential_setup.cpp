@@ -16,7 +16,7 @@ namespace {
 // then leak through it. For every 4-neighbour link between walkable cells that crosses a wall edge,
 // close the end nearer to that edge (the first on a tie), so the wall becomes one cell thick as it
 // would be if its cells had been hit; doors stay open for every cell whose centre is in the opening.
-void close_leaks(Grid& grid, const std::vector<Segment>& walls) {
+void close_leaks(Grid& grid, std::span<const Segment> walls) {
   const GridSpec& s = grid.spec;
   std::vector<int> to_close;
   for (const Segment& w : walls) {
@@ -43,7 +43,8 @@ void close_leaks(Grid& grid, const std::vector<Segment>& walls) {
 
 }  // namespace
 
-DynamicPotentialSetup dynamic_potential_setup(const Geometry& geometry, std::span<const Polygon> destinations,
+DynamicPotentialSetup dynamic_potential_setup(const Geometry& geometry, std::span<const Segment> walls,
+                                              std::span<const Polygon> destinations,
                                               const DynamicPotentialSettings& settings, const GridSettings& grid) {
   if (!(settings.cell_size > 0.0)) throw std::invalid_argument("dynamic potential: cell_size must be > 0");
   if (!(settings.saturation_density > 0.0) || !(settings.kernel_radius > 0.0))
@@ -51,7 +52,6 @@ DynamicPotentialSetup dynamic_potential_setup(const Geometry& geometry, std::spa
   DynamicPotentialSetup s;
   s.settings = settings;
   s.grid = rasterise(geometry, settings.cell_size);
-  const std::vector<Segment> walls = wall_segments(geometry);
   close_leaks(s.grid, walls);
   s.sources = cells_in(s.grid, destinations);
   const int n = s.grid.spec.size();

@@ -29,8 +29,16 @@ struct DynamicPotentialSetup {
 // the wall penalty is used (the cell size is settings.cell_size), so that T equals the static
 // distance up to grid error when nobody is present. Throws std::invalid_argument if cell_size,
 // saturation_density or kernel_radius is not > 0.
-DynamicPotentialSetup dynamic_potential_setup(const Geometry& geometry, std::span<const Polygon> destinations,
+// walls: wall_segments(geometry), which a world has already (its polygon algebra is the costly part
+// of a plan with many obstacles); the overloads without it compute them.
+DynamicPotentialSetup dynamic_potential_setup(const Geometry& geometry, std::span<const Segment> walls,
+                                              std::span<const Polygon> destinations,
                                               const DynamicPotentialSettings& settings, const GridSettings& grid = {});
+inline DynamicPotentialSetup dynamic_potential_setup(const Geometry& geometry, std::span<const Polygon> destinations,
+                                                     const DynamicPotentialSettings& settings,
+                                                     const GridSettings& grid = {}) {
+  return dynamic_potential_setup(geometry, wall_segments(geometry), destinations, settings, grid);
+}
 inline DynamicPotentialSetup dynamic_potential_setup(const Geometry& geometry, const Polygon& destination,
                                                      const DynamicPotentialSettings& settings,
                                                      const GridSettings& grid = {}) {

@@ -111,10 +111,6 @@ bool box_within(const Segment& w, Vec2 p, double reach) {
          p.y >= std::min(w.a.y, w.b.y) - reach && p.y <= std::max(w.a.y, w.b.y) + reach;
 }
 
-}  // namespace
-
-namespace {
-
 // The grid's extent: every cell centre lies inside, so a wall index over it misses nothing.
 Box grid_box(const GridSpec& s) { return {{s.x0, s.y0}, {s.x0 + s.nx * s.h, s.y0 + s.ny * s.h}}; }
 

@@ -175,17 +175,7 @@ Box bounding_box(const Geometry& geometry) {
 
 double area_of(const Polygon& polygon) { return bg::area(to_boost(polygon)); }
 
-std::vector<Segment> wall_segments(const Geometry& geometry) {
-  // Boundary of (union of walkable) − obstacles, so that walls shared by two walkable polygons or
-  // obstacle parts outside the walkable area produce no phantom edges.
-  std::vector<Segment> out;
-  for (const BPolygon& p : walkable_region(geometry)) {
-    const Polygon poly = from_boost(p);
-    add_ring_edges(poly.outer, out);
-    for (const Ring& h : poly.holes) add_ring_edges(h, out);
-  }
-  return out;
-}
+std::vector<Segment> wall_segments(const Geometry& geometry) { return WalkableRegion(geometry).walls(); }
 
 Vec2 closest_point(const Segment& s, Vec2 p) {
   const Vec2 d = s.b - s.a;
@@ -270,12 +260,7 @@ std::string to_wkt(const Polygon& polygon) {
   return out.str();
 }
 
-std::string walkable_wkt(const Geometry& geometry) {
-  std::ostringstream out;
-  out.precision(10);
-  out << bg::wkt(walkable_region(geometry));
-  return out.str();
-}
+std::string walkable_wkt(const Geometry& geometry) { return WalkableRegion(geometry).wkt(); }
 
 struct WalkableRegion::Region {
   BMulti polygons;
@@ -294,6 +279,25 @@ bool WalkableRegion::contains(const Polygon& inner) const {
   for (const BPolygon& piece : outside)
     if (mean_width(from_boost(piece)) >= kGeometryTolerance_m) return false;
   return true;
+}
+
+std::vector<Segment> WalkableRegion::walls() const {
+  // Boundary of (union of walkable) − obstacles, so that walls shared by two walkable polygons or
+  // obstacle parts outside the walkable area produce no phantom edges.
+  std::vector<Segment> out;
+  for (const BPolygon& p : region_->polygons) {
+    const Polygon poly = from_boost(p);
+    add_ring_edges(poly.outer, out);
+    for (const Ring& h : poly.holes) add_ring_edges(h, out);
+  }
+  return out;
+}
+
+std::string WalkableRegion::wkt() const {
+  std::ostringstream out;
+  out.precision(10);
+  out << bg::wkt(region_->polygons);
+  return out.str();
 }
 
 bool polygon_within_walkable(const Geometry& geometry, const Polygon& inner) {

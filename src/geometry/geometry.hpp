@@ -97,9 +97,9 @@ std::string walkable_wkt(const Geometry& geometry);
 // Is polygon `inner` inside the walkable region (within walkable, not overlapping obstacles)?
 bool polygon_within_walkable(const Geometry& geometry, const Polygon& inner);
 
-// The walkable region computed once, for many containment checks (every area of a scenario, every
-// candidate outline of the route generator): its polygon algebra costs more the more obstacles a
-// plan has, and is the same for each check.
+// The walkable region computed once, for many uses (every area of a scenario, every candidate
+// outline of the route generator, a world's walls and outline): its polygon algebra costs more the
+// more obstacles a plan has, and is the same for each.
 class WalkableRegion {
  public:
   explicit WalkableRegion(const Geometry& geometry);
@@ -107,6 +107,8 @@ class WalkableRegion {
   WalkableRegion(WalkableRegion&&) noexcept;
   WalkableRegion& operator=(WalkableRegion&&) noexcept;
   bool contains(const Polygon& inner) const;  // as polygon_within_walkable
+  std::vector<Segment> walls() const;         // as wall_segments
+  std::string wkt() const;                    // as walkable_wkt
 
  private:
   struct Region;

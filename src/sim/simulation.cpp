@@ -607,7 +607,7 @@ void Run::start() {
         const std::optional<DynamicPotentialSetup>& built = world_.dynamic_potential[g.destination];
         const DynamicPotentialSetup* setup = built ? &*built : nullptr;
         if (!setup)
-          setup = &own_setups_.emplace_back(dynamic_potential_setup(sc_.geometry, world_.target_polygons(g.destination),
+          setup = &own_setups_.emplace_back(dynamic_potential_setup(sc_.geometry, world_.walls, world_.target_polygons(g.destination),
                                                                     sc_.dynamic_potential, sc_.grid));
         dynamic_[g.destination] = std::make_unique<DynamicPotential>(*setup, world_.fields[g.destination]);
       }

@@ -52,7 +52,11 @@ World build_world(SimulationInput input, bool with_dynamic_potential) {
   world.input = std::move(input);
   const SimulationInput& sc = world.input;
   world.grid = rasterise(sc.geometry, sc.grid.cell_size);
-  world.walls = wall_segments(sc.geometry);
+  {
+    const WalkableRegion region(sc.geometry);  // its polygon algebra once, for the walls and the outline
+    world.walls = region.walls();
+    world.walkable_wkt = region.wkt();
+  }
 
   // Targets: destinations and intermediate areas, plus any area a route or group names.
   const std::size_t n = sc.geometry.areas.size();
@@ -102,7 +106,7 @@ World build_world(SimulationInput input, bool with_dynamic_potential) {
     if (const int d = world.destination_target(g.destinations); d >= 0) is_destination[d] = 1;
   tbb::parallel_for(std::size_t{0}, targets, [&](std::size_t t) {
     if (!is_destination[t]) return;
-    world.dynamic_potential[t] = dynamic_potential_setup(sc.geometry, world.target_polygons(static_cast<int>(t)),
+    world.dynamic_potential[t] = dynamic_potential_setup(sc.geometry, world.walls, world.target_polygons(static_cast<int>(t)),
                                                          sc.dynamic_potential, sc.grid);
   });
   return world;

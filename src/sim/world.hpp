@@ -43,6 +43,7 @@ struct World {
   SimulationInput input;
   Grid grid;
   std::vector<Segment> walls;
+  std::string walkable_wkt;  // the walkable region as WKT (the viewer's outline), from the same region as walls
   // fields[t] is the distance field to target t: for t < areas, to input.geometry.areas[t] for
   // every area that can be a target (empty DistanceField, size 0, for other areas); beyond, to the
   // union of a destination set's areas (the nearest of them).

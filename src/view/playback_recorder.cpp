@@ -40,7 +40,7 @@ Playback PlaybackRecorder::playback(const World& world, const RunResult& result,
   out.title = std::move(title);
   out.fps = fps_;
   out.frames = frames_;
-  out.geometry = playback_geometry(walkable_wkt(s.geometry), &s.geometry);
+  out.geometry = playback_geometry(world.walkable_wkt, &s.geometry);
   out.density = {.lattice_m = s.output.density.lattice_m, .diameter_m = s.output.density.diameter_m,
                  .window_s = s.output.density.average_s};
   std::vector<PedestrianLabel> labels;
