@@ -50,16 +50,34 @@ Polygon from_boost(const BPolygon& polygon) {
 // Walkable polygons minus obstacles, exact up to kGeometryTolerance_m: vertices that meet another
 // polygon up to rounding are snapped onto it first (edges shared in a CAD drawing stay shared), and
 // what the algebra leaves thinner than the tolerance — slivers along edges that almost coincide,
-// vertices a rounding apart — is dropped from the result.
+// vertices a rounding apart — is dropped from the result. The obstacles are united pairwise, as a
+// balanced tree, and cut out in one difference: taking them out one by one passed over the whole
+// region with every hole so far each time, quadratic in their number (docs/performance.md).
 BMulti walkable_region(const Geometry& geometry) {
   std::vector<Polygon> all = geometry.walkable;
   all.insert(all.end(), geometry.obstacles.begin(), geometry.obstacles.end());
   all = snapped(std::move(all));
   BMulti region;
-  for (std::size_t k = 0; k < all.size(); ++k) {
+  for (std::size_t k = 0; k < geometry.walkable.size(); ++k) {
     BMulti next;
-    if (k < geometry.walkable.size()) bg::union_(region, to_boost(all[k]), next);
-    else bg::difference(region, to_boost(all[k]), next);
+    bg::union_(region, to_boost(all[k]), next);
+    region = std::move(next);
+  }
+  std::vector<BMulti> parts;
+  for (std::size_t k = geometry.walkable.size(); k < all.size(); ++k) parts.push_back(BMulti{to_boost(all[k])});
+  while (parts.size() > 1) {
+    std::vector<BMulti> merged;
+    for (std::size_t i = 0; i + 1 < parts.size(); i += 2) {
+      BMulti u;
+      bg::union_(parts[i], parts[i + 1], u);
+      merged.push_back(std::move(u));
+    }
+    if (parts.size() % 2 == 1) merged.push_back(std::move(parts.back()));
+    parts = std::move(merged);
+  }
+  if (!parts.empty()) {
+    BMulti next;
+    bg::difference(region, parts[0], next);
     region = std::move(next);
   }
   BMulti clean;

@@ -108,6 +108,27 @@ TEST(WallSegments, KeepWalkableOnTheRight) {
   }
 }
 
+// The walkable region unites the obstacles before it cuts them out (near-linear in their number).
+// Overlapping obstacles, obstacles sharing an edge and one reaching out of the hall must still give
+// the exact region: a 10 m × 10 m hall minus [2,4]² ∪ [3,5]² (7 m²), [6,7]×[2,4] ∪ [7,8]×[2,4] (4 m²,
+// no wall along their shared edge) and the 1 m² of [9,11]² inside the hall = 88 m², bounded by
+// 40 m (the outer ring, its corner notched) + 12 m + 8 m of wall.
+TEST(WallSegments, ObstaclesThatOverlapOrTouchCutOneHoleEach) {
+  Geometry g;
+  g.walkable = {rect(0, 0, 10, 10)};
+  g.obstacles = {rect(2, 2, 4, 4), rect(6, 2, 7, 4), rect(3, 3, 5, 5), rect(7, 2, 8, 4), rect(9, 9, 11, 11)};
+  const std::vector<Segment> walls = wall_segments(g);
+  double twice_area = 0.0, length = 0.0;
+  for (const Segment& w : walls) {
+    twice_area += cross(w.a, w.b);
+    length += norm(w.b - w.a);
+    // Nothing runs along x = 7 between y = 2 and 4 (the shared edge of the two touching blocks).
+    EXPECT_FALSE(w.a.x == 7.0 && w.b.x == 7.0 && std::min(w.a.y, w.b.y) >= 2.0 && std::max(w.a.y, w.b.y) <= 4.0);
+  }
+  EXPECT_NEAR(std::abs(0.5 * twice_area), 88.0, 1e-9);
+  EXPECT_NEAR(length, 60.0, 1e-9);
+}
+
 TEST(Geometry, WktRoundTripsAndRejectsGarbage) {
   const Polygon p = room_with_hole();
   const Polygon back = polygon_from_wkt(to_wkt(p));
