@@ -1,4 +1,4 @@
-// Fundamental-diagram sweep in a periodic corridor (tests/support/periodic_corridor.hpp): prints one CSV
+// Fundamental-diagram sweep in a periodic corridor (sim/periodic_corridor.hpp): prints one CSV
 // row per density with the speed, Weidmann's speed and the deviation, mean over seeds.
 //
 //   fd_sweep [width=3] [length=60] [seeds=3] [rho=0.5,1,1.5,2,2.5,3,4] [v0=1.34] [v0_sd=0.26]
@@ -11,7 +11,8 @@
 #include <string>
 #include <string_view>
 
-#include "../tests/support/periodic_corridor.hpp"
+#include "sim/periodic_corridor.hpp"
+#include "verify/statistics.hpp"
 
 int main(int argc, char** argv) {
   using namespace pedroute;
@@ -40,7 +41,7 @@ int main(int argc, char** argv) {
     else if (kv.count(key)) kv[key] = val;
     else return std::fprintf(stderr, "fd_sweep: unknown argument '%s'\n", argv[i]), 2;
   }
-  test::PeriodicCorridor c;
+  PeriodicCorridor c;
   c.width_m = std::stod(kv["width"]), c.length_m = std::stod(kv["length"]);
   c.v0_mean = std::stod(kv["v0"]), c.v0_sd = std::stod(kv["v0_sd"]);
   c.radius_min = std::stod(kv["r_min"]), c.radius_max = std::stod(kv["r_max"]);
@@ -53,10 +54,10 @@ int main(int argc, char** argv) {
     const double rho = std::stod(r);
     double sum = 0, lo = 1e9, hi = -1e9, dens = 0;
     for (int s = 1; s <= seeds; ++s) {
-      const test::FdPoint f = test::periodic_fd(rho, static_cast<std::uint64_t>(s), p, c);
+      const FdPoint f = periodic_fd(rho, static_cast<std::uint64_t>(s), p, c);
       sum += f.speed / seeds, lo = std::min(lo, f.speed), hi = std::max(hi, f.speed), dens = f.density;
     }
-    const double w = test::weidmann_speed(dens);
+    const double w = verify::weidmann_speed(dens);
     std::printf("%.1f,%.3f,%.3f,%.3f,%.3f,%.3f,%+.1f,%.3f\n", c.width_m, dens, sum, lo, hi, w, 100.0 * (sum / w - 1.0), sum * dens);
     std::fflush(stdout);
   }

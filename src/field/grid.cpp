@@ -121,6 +121,8 @@ std::vector<double> wall_distance(const Grid& grid, std::span<const Segment> wal
   std::vector<double> distance(s.size(), 0.0);
   // Only the segments within cap of a cell's bucket can be nearer than cap: the cost follows the
   // cells, not cells × segments (a CAD plan has thousands). The minimum is the same as over all.
+  // Not WallIndex::clearance: it squares and roots, norm() takes hypot, and the two differ in the
+  // last bit, which every field and run downstream would inherit.
   const WallIndex index({walls.begin(), walls.end()}, grid_box(s), std::max(cap, s.h), cap);
   for (int idx = 0; idx < s.size(); ++idx) {
     if (!grid.walkable[idx]) continue;

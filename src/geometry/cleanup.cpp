@@ -72,22 +72,17 @@ std::vector<Polygon> snapped(std::vector<Polygon> polygons, double tol) {
   // Points inserted later lie on the polygon's edges and leave its box as it is.
   std::vector<Box> boxes;
   boxes.reserve(polygons.size());
-  auto grown_box = [&](const Polygon& p) {
-    Box b = bounding_box(p);
-    return Box{{b.min.x - tol, b.min.y - tol}, {b.max.x + tol, b.max.y + tol}};
-  };
-  auto in = [](const Box& b, Vec2 v) { return v.x >= b.min.x && v.x <= b.max.x && v.y >= b.min.y && v.y <= b.max.y; };
-  if (!polygons.empty()) boxes.push_back(grown_box(polygons[0]));
+  if (!polygons.empty()) boxes.push_back(padded(bounding_box(polygons[0]), tol));
   for (std::size_t k = 1; k < polygons.size(); ++k) {
     auto snap = [&](Vec2& v) {
       for (std::size_t e = 0; e < k; ++e) {  // a vertex first: corners stay corners
-        if (!in(boxes[e], v)) continue;
+        if (!contains(boxes[e], v)) continue;
         for (const Ring* r : rings_of(polygons[e]))
           for (Vec2 q : *r)
             if (norm(q - v) < tol) return void(v = q);
       }
       for (std::size_t e = 0; e < k; ++e) {
-        if (!in(boxes[e], v)) continue;
+        if (!contains(boxes[e], v)) continue;
         for (Ring* r : rings_of(polygons[e])) {
           for (std::size_t i = 0, n = r->size(); i < n; ++i) {
             const Segment s{(*r)[i], (*r)[(i + 1) % n]};
@@ -108,7 +103,7 @@ std::vector<Polygon> snapped(std::vector<Polygon> polygons, double tol) {
     };
     for (Ring* r : rings_of(polygons[k]))
       for (Vec2& v : *r) snap(v);
-    boxes.push_back(grown_box(polygons[k]));
+    boxes.push_back(padded(bounding_box(polygons[k]), tol));
   }
   return polygons;
 }

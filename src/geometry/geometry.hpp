@@ -37,6 +37,11 @@ struct Box {
   Vec2 max{};
 };
 
+// b grown by m on every side.
+inline Box padded(Box b, double m) { return {{b.min.x - m, b.min.y - m}, {b.max.x + m, b.max.y + m}}; }
+// p inside b or on its edge.
+inline bool contains(const Box& b, Vec2 p) { return p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y; }
+
 struct Segment {
   Vec2 a{};
   Vec2 b{};

@@ -15,8 +15,6 @@ namespace {
 
 constexpr std::uint64_t kNoiseStream = 0x6e6f697365ull;  // "noise"
 
-Box padded(Box b, double m) { return {{b.min.x - m, b.min.y - m}, {b.max.x + m, b.max.y + m}}; }
-
 }  // namespace
 
 WallIndex model_wall_index(std::vector<Segment> walls, Box box, std::span<const SocialForceParams> params,

@@ -130,12 +130,6 @@ double plan_scale(const Box& box) {
   return std::clamp(std::min(1100.0 / w, 700.0 / h), 1.0, 200.0);
 }
 
-Box padded(Box box, double margin) {
-  box.min = box.min - Vec2{margin, margin};
-  box.max = box.max + Vec2{margin, margin};
-  return box;
-}
-
 }  // namespace
 
 void draw_geometry(Canvas& canvas, const Geometry& geometry) { draw_geometry_styled(canvas, geometry, {}); }

@@ -306,7 +306,7 @@ Geometry parse_geometry(const Parser& P, const json& j, const std::string& ptr) 
       const double tol = kGeometryTolerance_m;
       if (norm(line.segment.b - line.segment.a) < tol) P.fail(join(ip, "to"), "a line needs two distinct points");
       for (const auto& [key, p] : {std::pair{"from", line.segment.a}, std::pair{"to", line.segment.b}})
-        if (p.x < box.min.x - tol || p.x > box.max.x + tol || p.y < box.min.y - tol || p.y > box.max.y + tol)
+        if (!contains(padded(box, tol), p))
           P.fail(join(ip, key), "point lies outside the bounding box of the walkable area");
       g.lines.push_back(std::move(line));
     }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "model/pedestrian_type.hpp"
 #include "model/random.hpp"
 #include "model/social_force.hpp"
 
@@ -29,6 +30,7 @@ FdPoint periodic_fd(double rho, std::uint64_t seed, const SocialForceParams& par
   const int per_row = (n + rows - 1) / rows;
   const double ax = L / per_row, ay = rows > 1 ? usable / (rows - 1) : 0.0;
   SplitMix64 rng(seed);
+  const SpeedDistribution free_speed{SpeedDistribution::Kind::Normal, c.v0_mean, c.v0_sd, 0.3, 2.5};
   std::vector<int> id, type;
   std::vector<Vec2> pos, vel, des;
   std::vector<double> v0, radius;
@@ -39,9 +41,7 @@ FdPoint periodic_fd(double rho, std::uint64_t seed, const SocialForceParams& par
     id.push_back(k), type.push_back(0);
     pos.push_back({std::fmod(x + L, L), std::clamp(y, 0.06, W - 0.06)});
     vel.push_back({0.0, 0.0}), des.push_back({1.0, 0.0});
-    const double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();
-    const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.141592653589793 * u2);
-    v0.push_back(std::clamp(c.v0_mean + c.v0_sd * z, 0.3, 2.5));
+    v0.push_back(draw_speed(free_speed, rng));
     radius.push_back(c.radius_min + (c.radius_max - c.radius_min) * rng.uniform());
   }
   // Real pedestrians first, then this step's ghosts (ids from n upwards, in a fixed order).

@@ -63,6 +63,10 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
     const double line_density = n / ring.length_m;
     model.x.push_back(line_density), model.y.push_back(speed);
     const SingleFileBin* b = bin_of(line_density);
+    if (b == nullptr) {  // beyond the experiments' densities: nothing to judge against
+      r.notes.push_back(fmt::format("{:.2f} P/m: {:.3f} m/s, outside the experiments' density range", line_density, speed));
+      continue;
+    }
     r.notes.push_back(fmt::format("{:.2f} P/m: {:.3f} m/s (slowest free speed in the ring {:.2f} m/s, mean over seeds; centres {:.3f} m "
                                   "from the axis on average); experiments {:.3f} / {:.3f} / {:.3f} m/s (10/50/90 %)",
                                   line_density, speed, slowest, offset, b->v10, b->v50, b->v90));

@@ -1,6 +1,6 @@
 // Fundamental diagram (validation): the Social Force Model with the default (reference-tool)
 // parameters and Weidmann free speeds (1.34 ± 0.26 m/s) in a periodic straight corridor 60 m × 3 m
-// (tests/support/periodic_corridor.hpp), from a jittered hexagonal lattice, 40 s to the steady
+// (sim/periodic_corridor.hpp), from a jittered hexagonal lattice, 40 s to the steady
 // state and 40 s of averaging, 3 seeds. The mean speed must fall with density and lie within ±30 % of
 // Weidmann (1993): v(ρ) = 1.34·(1 − exp(−1.913·(1/ρ − 1/5.4))) from 0.5 to 4 P/m² — except at 2.5
 // and 3 P/m², where the model is known to be too fast (see the test).
@@ -9,7 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "../support/periodic_corridor.hpp"
+#include "sim/periodic_corridor.hpp"
+#include "verify/statistics.hpp"
 
 namespace pedroute {
 namespace {
@@ -19,8 +20,8 @@ TEST(SimFundamentalDiagram, SpeedFallsWithDensityNearWeidmann) {
   double previous = 10.0;
   for (double rho : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0}) {
     double speed = 0.0;
-    for (std::uint64_t seed : {1, 2, 3}) speed += test::periodic_fd(rho, seed, params).speed / 3.0;
-    const double ref = test::weidmann_speed(rho);
+    for (std::uint64_t seed : {1, 2, 3}) speed += periodic_fd(rho, seed, params).speed / 3.0;
+    const double ref = verify::weidmann_speed(rho);
     std::printf("rho %.1f P/m2: speed %.3f m/s, Weidmann %.3f m/s (%+.0f %%)\n", rho, speed, ref,
                 100.0 * (speed / ref - 1.0));
     EXPECT_LT(speed, previous) << "rho " << rho;
@@ -41,10 +42,10 @@ TEST(SimFundamentalDiagram, SpeedFallsWithDensityNearWeidmann) {
 // The periodic corridor is exact in density and conserves pedestrians: a lone walker (ρ tiny) keeps
 // its free speed, and nobody leaves the corridor's width.
 TEST(SimFundamentalDiagram, PeriodicCorridorLoneWalkerKeepsFreeSpeed) {
-  test::PeriodicCorridor c;
+  PeriodicCorridor c;
   c.v0_sd = 0.0;  // everyone at 1.34 m/s
   c.warmup_s = 10.0, c.measure_s = 10.0;
-  const test::FdPoint f = test::periodic_fd(1.0 / (c.length_m * c.width_m), 1, SocialForceParams{}, c);
+  const FdPoint f = periodic_fd(1.0 / (c.length_m * c.width_m), 1, SocialForceParams{}, c);
   EXPECT_NEAR(f.density, 1.0 / 180.0, 1e-12);
   // Only the zero-mean noise disturbs it: within 3 % of v0.
   EXPECT_NEAR(f.speed, 1.34, 0.04);
@@ -55,12 +56,12 @@ TEST(SimFundamentalDiagram, PeriodicCorridorLoneWalkerKeepsFreeSpeed) {
 // m) stays one file in a 0.55 m corridor but staggers into two in the experiments' 0.8 m, where two
 // centres fit side by side 0.4 m apart; staggered, it carries more speed at the same line density.
 TEST(SimFundamentalDiagram, OneFileNeedsANarrowRing) {
-  test::PeriodicCorridor narrow;
+  PeriodicCorridor narrow;
   narrow.length_m = 30.0, narrow.width_m = 0.55;
-  test::PeriodicCorridor wide = narrow;
+  PeriodicCorridor wide = narrow;
   wide.width_m = 0.8;
-  const test::FdPoint n = test::periodic_fd(1.5 / narrow.width_m, 1, SocialForceParams{}, narrow);
-  const test::FdPoint w = test::periodic_fd(1.5 / wide.width_m, 1, SocialForceParams{}, wide);
+  const FdPoint n = periodic_fd(1.5 / narrow.width_m, 1, SocialForceParams{}, narrow);
+  const FdPoint w = periodic_fd(1.5 / wide.width_m, 1, SocialForceParams{}, wide);
   EXPECT_LT(n.axis_offset_m, 0.05);  // one file: centres near the axis
   EXPECT_GT(w.axis_offset_m, 0.15);  // two files 0.3–0.4 m apart: centres about 0.2 m off the axis
   EXPECT_GT(w.speed, n.speed + 0.05);
@@ -78,7 +79,7 @@ TEST(SimFundamentalDiagram, OneFileNeedsANarrowRing) {
 TEST(SimFundamentalDiagram, SingleFileMatchesStationaryRelation) {
   SocialForceParams params;
   params.noise = 0.0;
-  test::PeriodicCorridor c;
+  PeriodicCorridor c;
   c.width_m = 0.7;  // one file; the walls are 0.35 m from every centre and cancel
   c.v0_sd = 0.0;
   c.radius_min = c.radius_max = 0.225;
@@ -91,7 +92,7 @@ TEST(SimFundamentalDiagram, SingleFileMatchesStationaryRelation) {
   };
   // 0.8 P/m is left out: there 4·d = 5 m lies exactly at the search radius.
   for (double per_m : {0.5, 0.75, 1.0, 1.25, 1.5}) {
-    const test::FdPoint f = test::periodic_fd(per_m / c.width_m, 1, params, c);
+    const FdPoint f = periodic_fd(per_m / c.width_m, 1, params, c);
     const double ref = stationary(1.0 / per_m);
     std::printf("%.2f P/m: speed %.4f m/s, stationary relation %.4f m/s\n", per_m, f.speed, ref);
     EXPECT_NEAR(f.speed, ref, 0.01) << per_m << " P/m";
