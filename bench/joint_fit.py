@@ -148,7 +148,7 @@ def confirm(build, p, seeds):
     for r, v in zip(rho, single_file(build, p, 3, rho)):
         lo, hi = SINGLE_FILE_BAND[r]
         out.append(f"{r} {v:.3f}{'' if lo <= v <= hi else ' (out ' + str(lo) + '-' + str(hi) + ')'}")
-    print("single file (ring 30 x 0.55 m, 3 seeds, 120 s warm-up, 60 s measured, as rimea-16): " + ", ".join(out))
+    print("single file (rimea-16's ring, 3 seeds, with Weidmann's free speeds as it drew them until 2026-12-18): " + ", ".join(out))
 
 
 def es(a, rng, centre, w, fh):

@@ -38,13 +38,21 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
   // fastest need up to a lap of relative motion (30 m at ~0.5 m/s) to close up, hence the long start.
   ring.warmup_s = 120.0;
   ring.measure_s = 60.0;
+  // The experiments' walkers, not Weidmann's population: the test compares the model's interaction with
+  // these experiments, so the free speeds are theirs, read off the band's free-walking bin (0.2-0.4 P/m,
+  // spacing over 2.5 m): mean = its median, sd = (v90 - v10) / 2.563 (normal; it includes each walker's own
+  // fluctuation, so it is an upper bound). Weidmann's 1.34 +- 0.26 m/s is 16 % faster and twice as wide.
+  const SingleFileBin& free = *bin_of(0.3);
+  ring.v0_mean = free.v50;
+  ring.v0_sd = (free.v90 - free.v10) / (2.0 * 1.2816);
   const SocialForceParams params;  // the reference tool's defaults, as in every scenario of the suite
   r.layout = fmt::format("A ring of one file: a periodic corridor {:g} m long and {:g} m wide (the narrowest the bodies, "
-                         "R 0.20-0.25 m, can be placed in), Weidmann free speeds 1.34 +- 0.26 m/s, the model's default "
+                         "R 0.20-0.25 m, can be placed in), the experiments' free speeds {:.2f} +- {:.2f} m/s (their 0.2-0.4 P/m bin), "
+                         "the model's default "
                          "parameters; the steady speed (mean over everyone, {:g}-{:g} s after a lattice start) at the "
                          "exact line density N/L; set line densities {} P/m, {} seed(s) each. The run is the model "
                          "alone (no scenario file: the scenario format has no periodic boundary).",
-                         ring.length_m, ring.width_m, ring.warmup_s, ring.warmup_s + ring.measure_s,
+                         ring.length_m, ring.width_m, ring.v0_mean, ring.v0_sd, ring.warmup_s, ring.warmup_s + ring.measure_s,
                          fmt::join(set, ", "), seeds);
   r.criterion = "Guideline: speed against line density lies within the 10-90 % percentile band of single-file "
                 "experiments. Our numeric reading: at every set line density, the model's steady speed lies between "
@@ -79,6 +87,14 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
   r.notes.push_back(fmt::format("diagnostic, the experiments' 0.8 m width at 1.5 P/m: {:.3f} m/s, centres {:.3f} m "
                                 "from the axis on average (one file would be about 0)",
                                 w.speed, w.axis_offset_m));
+  // The population the suite used before (Weidmann's), at one density of each regime (diagnostic, not judged).
+  PeriodicCorridor weidmann = ring;
+  weidmann.v0_mean = PeriodicCorridor{}.v0_mean, weidmann.v0_sd = PeriodicCorridor{}.v0_sd;
+  for (double rho : {0.5, 1.5}) {
+    const FdPoint at = periodic_fd(rho / weidmann.width_m, 1, params, weidmann);
+    r.notes.push_back(fmt::format("diagnostic, Weidmann's free speeds ({:.2f} +- {:.2f} m/s) at {:.1f} P/m: {:.3f} m/s (seed 1)",
+                                  weidmann.v0_mean, weidmann.v0_sd, rho, at.speed));
+  }
   for (const SingleFileBin& b : single_file_band()) {
     if (b.rho_min >= 2.4) break;
     const double mid = 0.5 * (b.rho_min + b.rho_max);
