@@ -1,4 +1,4 @@
-// pedroute verify [--quick] [--threads N] --out DIR
+// pedroute verify [--quick] [--threads N] [--model FILE] --out DIR
 // The verification tests of RiMEA and IMO MSC.1/Circ.1533 (docs/verification.md): scenarios,
 // figures, results.json, report.md and report.html in DIR. Exit status 0 when every applicable test
 // passes, 1 when any fails, 2 for bad arguments.
@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "scenario/scenario.hpp"
 #include "verify/runner.hpp"
 
 namespace pedroute::cli {
@@ -17,6 +18,7 @@ void add_verify_command(CLI::App& app) {
     std::string out;
     int threads = 0;
     bool quick = false;
+    std::string model;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("verify", "RiMEA and IMO MSC.1/Circ.1533 verification tests with a report");
@@ -24,11 +26,18 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "threads (0: all cores; results do not depend on it)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quick", args->quick, "fewer seeds and densities (what CI runs)");
+  cmd->add_option("--model", args->model,
+                  "run every test with the \"model\" section of this scenario file (parameters, radii, time step; "
+                  "the tests keep their own populations)");
   cmd->callback([args] {
     verify::VerifyOptions options;
     options.quick = args->quick;
     options.threads = args->threads > 0 ? args->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     options.out = args->out;
+    if (!args->model.empty()) {  // read before anything is written: a bad file leaves no output
+      options.model = load_model_section(args->model);
+      options.model_file = args->model;
+    }
     const verify::VerifySummary s = verify::run_verification(options);
     for (const verify::TestResult& r : s.results)
       if (r.verdict == verify::Verdict::Fail) fmt::print("FAIL {}: {}\n", r.id, r.title);

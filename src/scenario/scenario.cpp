@@ -708,16 +708,30 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file_la
   return s;
 }
 
-Scenario load_scenario(const std::filesystem::path& path) {
-  std::string text;
+namespace {
+
+std::string read_input(const std::filesystem::path& path) {
   try {
-    text = read_file(path);
+    return read_file(path);
   } catch (const FileError& e) {
     throw ScenarioError(path.string(), "/", fmt::format("cannot read the file: {}", e.reason()));
   }
-  Scenario s = parse_scenario(text, path.string());
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::filesystem::path& path) {
+  Scenario s = parse_scenario(read_input(path), path.string());
   s.source = path;
   return s;
+}
+
+ModelSettings load_model_section(const std::filesystem::path& path) {
+  const Parser P(path.string());
+  const json root = parse_json(P, read_input(path));
+  if (!root.is_object()) P.fail("/", fmt::format("expected an object, got {}", type_name(root)));
+  if (!root.contains("model")) P.fail("/", "missing required key 'model'");
+  return parse_model(P, root["model"], "/model");
 }
 
 std::string scenario_to_json(const Scenario& s) {

@@ -26,6 +26,11 @@ Scenario load_scenario(const std::filesystem::path& path);            // reads +
 Scenario parse_scenario(const std::string& json_text, const std::string& file_label);
 std::string scenario_to_json(const Scenario& scenario);               // round-trips through parse
 
+// Only the "model" section of a scenario file (or of a file holding just {"model": {...}}), parsed and
+// checked as in a scenario; the file's other keys are not read. `pedroute verify --model` runs its
+// tests with it (docs/verification.md).
+ModelSettings load_model_section(const std::filesystem::path& path);
+
 // validate() (validate.hpp), then the world of the scenario (sim/world.hpp): declared beside the type,
 // so every scenario — from a file or built in code — is checked before it runs. with_dynamic_potential:
 // as for build_world(SimulationInput, bool).

@@ -1,10 +1,41 @@
 #include "verify/context.hpp"
 
+#include <stdexcept>
+
 #include "common/files.hpp"
 
 namespace pedroute::verify {
 
-TestContext::TestContext(VerifyOptions options) : options_(std::move(options)) {
+const PedestrianType& reference_type(const ModelSettings& model) {
+  const PedestrianType* t = model.find_type("weidmann");
+  if (t == nullptr) throw std::logic_error("verify: the model has no 'weidmann' type");  // a built-in: always there
+  return *t;
+}
+
+void apply_model(const ModelSettings& model, Scenario& scenario) {
+  scenario.model.time_step_s = model.time_step_s;
+  scenario.model.params = model.params;
+  const PedestrianType& reference = reference_type(model);
+  for (PedestrianType& t : scenario.model.types) {
+    const PedestrianType* named = model.find_type(t.name);
+    const PedestrianType& body = named != nullptr ? *named : reference;
+    t.params = named != nullptr ? named->params : model.params;
+    t.radius_min = body.radius_min, t.radius_max = body.radius_max;
+  }
+}
+
+namespace {
+
+ModelSettings default_model() {
+  ModelSettings m;
+  m.types = builtin_pedestrian_types(m.params);
+  return m;
+}
+
+}  // namespace
+
+TestContext::TestContext(VerifyOptions options)
+    : options_(std::move(options)), model_(options_.model ? *options_.model : default_model()) {
   create_output_directory(options_.out / "scenarios");
   create_output_directory(options_.out / "figures");
 }
@@ -12,7 +43,13 @@ TestContext::TestContext(VerifyOptions options) : options_(std::move(options)) {
 World TestContext::scenario(const std::string& name, const Scenario& scenario, std::vector<std::string>& scenarios) const {
   const std::string relative = "scenarios/" + name + ".json";
   const std::filesystem::path path = options_.out / relative;
-  write_file_atomically(path, scenario_to_json(scenario));
+  if (options_.model) {
+    Scenario with_model = scenario;
+    apply_model(*options_.model, with_model);
+    write_file_atomically(path, scenario_to_json(with_model));
+  } else {
+    write_file_atomically(path, scenario_to_json(scenario));
+  }
   scenarios.push_back(relative);
   return build_world(load_scenario(path));
 }

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,12 +18,27 @@ struct VerifyOptions {
   bool quick = false;
   int threads = 1;
   std::filesystem::path out;
+  // --model: the model the tests run with (its time step, parameters and per-type radii and parameters);
+  // nullopt: the defaults. The tests' populations (free speeds) are their own either way.
+  std::optional<ModelSettings> model;
+  std::filesystem::path model_file;  // where `model` came from, for the report
 };
+
+// --model applied to a test's scenario: the model's time step and global parameters; each type the
+// model names (a built-in or one of its own) takes that type's parameters and radii; any other type
+// (a test's fixed-speed walkers) the global parameters and the radii of the model's "weidmann" type.
+// The test's speeds and run length stay.
+void apply_model(const ModelSettings& model, Scenario& scenario);
+
+// The type whose body and parameters walkers get that a test defines itself: the model's "weidmann".
+const PedestrianType& reference_type(const ModelSettings& model);
 
 class TestContext {
  public:
   explicit TestContext(VerifyOptions options);
   bool quick() const { return options_.quick; }
+  // The model every test runs with: --model's, or the defaults (with the built-in types).
+  const ModelSettings& model() const { return model_; }
   int seeds(int quick_count, int full_count) const { return quick() ? quick_count : full_count; }
 
   // Writes DIR/scenarios/<name>.json, parses it back (full validation) and builds its world.
@@ -34,6 +50,7 @@ class TestContext {
 
  private:
   VerifyOptions options_;
+  ModelSettings model_;
 };
 
 }  // namespace pedroute::verify

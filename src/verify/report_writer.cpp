@@ -39,7 +39,9 @@ json to_json(const TestResult& r) {
 void write_verification_report(const VerifyOptions& options, const VerifySummary& summary) {
   json tests = json::array();
   for (const TestResult& r : summary.results) tests.push_back(to_json(r));
+  const std::string model = options.model ? options.model_file.string() : std::string("defaults");
   const json root = {{"mode", options.quick ? "quick" : "full"},
+                     {"model", model},
                      {"passed", summary.passed},
                      {"failed", summary.failed},
                      {"not_applicable", summary.not_applicable},
@@ -52,6 +54,10 @@ void write_verification_report(const VerifyOptions& options, const VerifySummary
                                "is in `scenarios/` and reruns with `pedroute simulate scenarios/<name>.json --seed N`.",
                                options.quick ? "quick" : "full", summary.passed, summary.failed, summary.not_applicable,
                                summary.seconds));
+  report.paragraph(options.model ? fmt::format("Model: the \"model\" section of `{}` (parameters, radii and time step; "
+                                               "every test keeps its own population). Its settings are in each scenario.",
+                                               options.model_file.string())
+                                 : std::string("Model: the defaults (the viswalk preset, docs/simulation.md)."));
   std::vector<std::vector<std::string>> rows;
   for (const TestResult& r : summary.results)
     rows.push_back({r.id, r.guideline, r.title, to_string(r.verdict)});

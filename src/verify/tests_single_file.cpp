@@ -31,9 +31,14 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
   const int seeds = ctx.seeds(1, 3);
   PeriodicCorridor ring;
   ring.length_m = 30.0;
-  // The narrowest corridor the bodies can be placed in (2·R_max plus 0.05 m): in the experiments'
-  // 0.8 m the model's noise staggers the file into two (see the note below).
-  ring.width_m = 0.55;
+  // The model's parameters and bodies (the defaults, or --model's; verify/context.hpp).
+  const PedestrianType& body = reference_type(ctx.model());
+  ring.radius_min = body.radius_min, ring.radius_max = body.radius_max;
+  const SocialForceParams& params = ctx.model().params;
+  // The narrowest corridor the bodies can be placed in (2·R_max plus 0.05 m; 0.55 m for the default
+  // bodies): in the experiments' 0.8 m the model's noise staggers the file into two (see the note below).
+  ring.width_m = 2.0 * ring.radius_max + 0.05;
+  ring.dt_s = ctx.model().time_step_s;
   // A file that cannot pass ends as one platoon behind its slowest walker; from a lattice start the
   // fastest need up to a lap of relative motion (30 m at ~0.5 m/s) to close up, hence the long start.
   ring.warmup_s = 120.0;
@@ -45,14 +50,12 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
   const SingleFileBin& free = *bin_of(0.3);
   ring.v0_mean = free.v50;
   ring.v0_sd = (free.v90 - free.v10) / (2.0 * 1.2816);
-  const SocialForceParams params;  // the reference tool's defaults, as in every scenario of the suite
   r.layout = fmt::format("A ring of one file: a periodic corridor {:g} m long and {:g} m wide (the narrowest the bodies, "
-                         "R 0.20-0.25 m, can be placed in), the experiments' free speeds {:.2f} +- {:.2f} m/s (their 0.2-0.4 P/m bin), "
-                         "the model's default "
-                         "parameters; the steady speed (mean over everyone, {:g}-{:g} s after a lattice start) at the "
+                         "R {:.2f}-{:.2f} m, can be placed in), the experiments' free speeds {:.2f} +- {:.2f} m/s (their 0.2-0.4 P/m bin), "
+                         "the model's parameters; the steady speed (mean over everyone, {:g}-{:g} s after a lattice start) at the "
                          "exact line density N/L; set line densities {} P/m, {} seed(s) each. The run is the model "
                          "alone (no scenario file: the scenario format has no periodic boundary).",
-                         ring.length_m, ring.width_m, ring.v0_mean, ring.v0_sd, ring.warmup_s, ring.warmup_s + ring.measure_s,
+                         ring.length_m, ring.width_m, ring.radius_min, ring.radius_max, ring.v0_mean, ring.v0_sd, ring.warmup_s, ring.warmup_s + ring.measure_s,
                          fmt::join(set, ", "), seeds);
   r.criterion = "Guideline: speed against line density lies within the 10-90 % percentile band of single-file "
                 "experiments. Our numeric reading: at every set line density, the model's steady speed lies between "

@@ -38,6 +38,14 @@ TEST(VerifyCli, BadArgumentsExitTwo) {
   EXPECT_EQ(run_cli("verify"), 2);                                 // --out is required
   EXPECT_EQ(run_cli("verify --out /tmp/x --threads -1"), 2);       // not a thread count
   EXPECT_EQ(run_cli("verify --out /tmp/x --no-such-option"), 2);
+  // A bad --model file is read before anything is written: exit 2 and no output directory.
+  const auto out = std::filesystem::temp_directory_path() / "pedroute_verify_bad_model";
+  std::filesystem::remove_all(out);
+  const auto model = std::filesystem::temp_directory_path() / "pedroute_verify_bad_model.json";
+  std::ofstream(model) << R"({"model": {"parameters": {"tau_s": 0}}})";
+  EXPECT_EQ(run_cli("verify --model " + model.string() + " --out " + out.string()), 2);
+  EXPECT_EQ(run_cli("verify --model /nonexistent/model.json --out " + out.string()), 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST(VerifyCli, QuickRunReportsEveryTestConsistently) {
@@ -53,9 +61,8 @@ TEST(VerifyCli, QuickRunReportsEveryTestConsistently) {
   for (int k = 1; k <= 16; ++k) expected.insert("rimea-" + std::to_string(k));
   for (int k = 1; k <= 11; ++k) expected.insert("imo-" + std::to_string(k));
   // No test fails but the known ones: rimea-4 and rimea-16 are the fundamental diagram's documented
-  // deviations (+33 % at 3 P/m²; a file faster than the experiments at 1.3-1.9 P/m and led by
-  // Weidmann's slowest walkers at 0.5-0.7 P/m; docs/simulation.md, "Open problems", and
-  // docs/verification.md). A model change that fails any other guideline test must not land
+  // deviations (+33 % at 3 P/m²; a file led by its slowest walkers at 0.5-0.7 P/m; docs/simulation.md,
+  // "Open problems", and docs/verification.md). A model change that fails any other guideline test must not land
   // unnoticed; either of them passing would be welcome.
   const std::set<std::string> known_failures = {"rimea-4", "rimea-16"};
   std::set<std::string> seen;
