@@ -7,6 +7,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "scenario/scenario.hpp"
 #include "verify/context.hpp"
@@ -85,14 +86,26 @@ TEST(VerifyModel, TheDefaultModelChangesNothing) {
   EXPECT_EQ(scenario_to_json(s), scenario_to_json(before));
 }
 
-TEST(VerifyModel, AScenarioFileGivesItsModelSection) {
-  const std::filesystem::path file = std::filesystem::path(PEDROUTE_SOURCE_DIR) / "scenarios" / "case-study.json";
+TEST(VerifyModel, AScenarioFileGivesItsModelSectionAndNothingElseIsRead) {
+  // The case study with a model of its own: the section equals what the scenario parser makes of it.
+  std::ifstream in(std::filesystem::path(PEDROUTE_SOURCE_DIR) / "scenarios" / "case-study.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["model"]["time_step_s"] = 0.04;
+  j["model"]["parameters"]["tau_s"] = 0.45;
+  j["model"]["types"] = nlohmann::json::parse(R"([{"name": "weidmann", "radius": {"min": 0.19, "max": 0.24}}])");
+  const auto file = write_temp("pedroute_verify_model_scenario.json", j.dump());
   const ModelSettings model = load_model_section(file);
   const Scenario scenario = load_scenario(file);
-  EXPECT_EQ(model.time_step_s, scenario.model.time_step_s);
+  EXPECT_EQ(model.time_step_s, 0.04);
+  EXPECT_EQ(model.params.tau_s, 0.45);
   EXPECT_EQ(model.params.tau_s, scenario.model.params.tau_s);
-  EXPECT_EQ(model.params.a_wall, scenario.model.params.a_wall);
-  EXPECT_EQ(model.types.size(), scenario.model.types.size());
+  ASSERT_EQ(model.types.size(), scenario.model.types.size());
+  EXPECT_EQ(reference_type(model).radius_min, 0.19);
+  EXPECT_EQ(reference_type(model).radius_max, scenario.model.find_type("weidmann")->radius_max);
+  // The rest of the file is not read: a geometry the scenario parser rejects does not matter.
+  j["geometry"] = "not a geometry";
+  EXPECT_THROW((void)load_scenario(write_temp("pedroute_verify_model_badgeo.json", j.dump())), ScenarioError);
+  EXPECT_EQ(load_model_section(write_temp("pedroute_verify_model_badgeo.json", j.dump())).params.tau_s, 0.45);
 }
 
 std::string pointer_of(const std::string& name, const std::string& text) {

@@ -128,11 +128,46 @@ TEST(VerifyCli, QuickRunReportsEveryTestConsistently) {
   const std::string md = slurp(out / "report.md");
   for (const json& t : results["tests"]) EXPECT_NE(md.find(t["id"].get<std::string>()), std::string::npos);
 
-  // A run is a pure function of scenario and seed: one thread gives the same measured values.
+  EXPECT_EQ(results["model"], "defaults");
+
+  // A run is a pure function of scenario and seed: one thread gives the same measured values, and so
+  // does the default model given explicitly with --model (the viswalk preset, the default time step).
   const auto out1 = std::filesystem::temp_directory_path() / "pedroute_verify_quick_1thread";
   std::filesystem::remove_all(out1);
-  EXPECT_EQ(run_cli("verify --quick --threads 1 --out " + out1.string()), status);
-  EXPECT_EQ(json::parse(slurp(out1 / "results.json"))["tests"], results["tests"]);
+  const auto defaults = std::filesystem::temp_directory_path() / "pedroute_verify_default_model.json";
+  std::ofstream(defaults) << R"({"model": {"preset": "viswalk", "time_step_s": 0.05}})";
+  EXPECT_EQ(run_cli("verify --quick --threads 1 --model " + defaults.string() + " --out " + out1.string()), status);
+  const json results1 = json::parse(slurp(out1 / "results.json"));
+  EXPECT_EQ(results1["tests"], results["tests"]);
+  EXPECT_EQ(results1["model"], defaults.string());
+}
+
+TEST(VerifyCli, ModelFileReachesEveryScenario) {
+  // Every scenario the suite writes runs with the --model file's parameters and bodies.
+  const auto out = std::filesystem::temp_directory_path() / "pedroute_verify_model_run";
+  std::filesystem::remove_all(out);
+  const auto model = std::filesystem::temp_directory_path() / "pedroute_verify_model_run.json";
+  std::ofstream(model) << R"({"model": {"parameters": {"tau_s": 0.45},
+                                      "types": [{"name": "weidmann", "radius": {"min": 0.19, "max": 0.24}}]}})";
+  const int status = run_cli("verify --quick --model " + model.string() + " --out " + out.string());
+  ASSERT_TRUE(status == 0 || status == 1) << status;
+  const json results = json::parse(slurp(out / "results.json"));
+  EXPECT_EQ(results["model"], model.string());
+  EXPECT_NE(slurp(out / "report.md").find("Model: the \"model\" section of `" + model.string()), std::string::npos);
+  int scenarios = 0, bodies = 0;
+  for (const json& t : results["tests"])
+    for (const json& file : t["scenarios"]) {
+      const json sc = json::parse(slurp(out / file.get<std::string>()));
+      EXPECT_EQ(sc["model"]["parameters"]["tau_s"], 0.45) << file;
+      for (const json& type : sc["model"].value("types", json::array()))
+        if (type["name"] == "weidmann" || type["name"].get<std::string>().rfind("fixed-", 0) == 0) {
+          EXPECT_EQ(type["radius"]["min"], 0.19) << file << " " << type["name"];
+          ++bodies;
+        }
+      ++scenarios;
+    }
+  EXPECT_GT(scenarios, 30);
+  EXPECT_GT(bodies, 30);  // the Weidmann-speed populations and the fixed-speed walkers
 }
 
 }  // namespace
