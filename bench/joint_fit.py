@@ -7,8 +7,11 @@ Bands: the fundamental diagram in the periodic corridor (fd_sweep, 1 seed; ±30 
 falling), the door bands, RiMEA 12's corridor and late/middle ratio and the slow walkers (wall_sweep,
 2 seeds), and with --single-file rimea-16's ring at 0.5, 1.1, 1.5, 1.9 P/m (1 seed).
 
-  bench/joint_fit.py [BUILD_DIR] --es [--single-file] [--around k=v,...] [--samples N] [--seed S] [--out F.csv]
-      (1+1) evolution strategy from the reference set (or --around) on the sum of squared violations
+  bench/joint_fit.py [BUILD_DIR] --es [--single-file] [--verify [quick|full]] [--around k=v,...] [--sigma S]
+                     [--samples N] [--seed S] [--out F.csv]
+      (1+1) evolution strategy from the reference set (or --around) on the sum of squared violations;
+      --verify adds every failed check of `pedroute verify [--quick] --model` (but rimea-16 at 0.5 and
+      0.7 P/m, where the ring follows its slowest walker whatever the parameters)
   bench/joint_fit.py [BUILD_DIR] --confirm k=v,... [--confirm-seeds 10]
       every band for one set with more seeds, as a table
   bench/joint_fit.py [BUILD_DIR] [--samples N]
@@ -19,11 +22,13 @@ Each candidate's row: its parameters, the FD deviations, the bands' values, the 
 """
 import argparse
 import csv
+import json
 import math
 import os
 import random
 import subprocess
 import sys
+import tempfile
 
 FD_RHO = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0]
 BOX = {  # parameter: (low, high); the reference set lies inside every interval
@@ -92,7 +97,7 @@ def single_file(build, p, seeds, rho):
     return [v for _, v, _ in pts]
 
 
-def evaluate(build, p, always_doors=False, bound=math.inf, with_single_file=False):
+def evaluate(build, p, always_doors=False, bound=math.inf, with_single_file=False, with_verify=False):
     row = dict(p)
     pts = fd(build, p)
     devs = [d for _, _, d in pts]
@@ -129,7 +134,53 @@ def evaluate(build, p, always_doors=False, bound=math.inf, with_single_file=Fals
     row["slow"] = d[("slow-0.75", 1.0)]
     row["violation"] = max(viol + [worst])
     row["objective"] += sum(v * v for v in viol)
+    if with_verify and row["objective"] <= bound:
+        verify_viol, failed = verify_violations(build, p, full=with_verify == "full")
+        row["verify_failed"] = " ".join(failed)
+        row["objective"] += sum(v * v for v in verify_viol)
+        row["violation"] = max([row["violation"]] + verify_viol)
     return row
+
+
+MODEL_TYPES = ("F<30", "F30-50", "F>50", "M<30", "M30-50", "M>50", "weidmann")  # the built-ins
+
+
+def model_file(p, path):
+    """p as a `pedroute verify --model` file: the parameters, and the radii on every built-in type."""
+    keys = {"tau": "tau_s", "a_iso": "a_iso", "b_iso": "b_iso", "lambda": "lambda", "a_mean": "a_mean",
+            "b_mean": "b_mean", "vd": "vd_s"}
+    radius = {"min": round(p["r_mid"] - 0.025, 6), "max": round(p["r_mid"] + 0.025, 6)}
+    model = {"model": {"parameters": {keys[k]: round(p[k], 6) for k in keys},
+                       "types": [{"name": t, "radius": radius} for t in MODEL_TYPES]}}
+    with open(path, "w") as fh:
+        json.dump(model, fh, indent=2)
+
+
+def verify_violations(build, p, full=False):
+    """`pedroute verify --quick --model` with p: one violation per failed check (relative distance outside
+    its bounds), except rimea-16 below 0.8 P/m, where the file follows its slowest walker whatever the
+    parameters (docs/verification.md)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "model.json")
+        model_file(p, path)
+        subprocess.run([f"{build}/pedroute", "verify", *([] if full else ["--quick"]), "--model", path, "--out",
+                        os.path.join(tmp, "v")], capture_output=True, text=True)
+        with open(os.path.join(tmp, "v", "results.json")) as fh:
+            results = json.load(fh)
+    viol, failed = [], []
+    for t in results["tests"]:
+        for c in t["checks"]:
+            if c["pass"]:
+                continue
+            if t["id"] == "rimea-16" and c["what"].startswith(("steady speed at 0.5", "steady speed at 0.7")):
+                continue
+            v = c["value"]
+            lo = -math.inf if c["lo"] is None else c["lo"]
+            hi = math.inf if c["hi"] is None else c["hi"]
+            scale = max(abs(lo) if v < lo else abs(hi), 0.05)
+            viol.append(((lo - v) if v < lo else (v - hi)) / scale if v is not None else 1.0)
+            failed.append(t["id"])
+    return viol, sorted(set(failed))
 
 
 def confirm(build, p, seeds):
@@ -156,11 +207,12 @@ def es(a, rng, centre, w, fh):
     def clip(p):
         return {k: min(max(v, BOX[k][0]), BOX[k][1]) for k, v in p.items()}
     best = clip(centre)
-    best_row = evaluate(a.build, best, always_doors=True, with_single_file=a.single_file)
-    sigma = 0.2
+    best_row = evaluate(a.build, best, always_doors=True, with_single_file=a.single_file, with_verify=a.verify)
+    sigma = a.sigma
     for i in range(a.samples):
         cand = clip({k: v * math.exp(rng.gauss(0, sigma)) for k, v in best.items()})
-        row = evaluate(a.build, cand, always_doors=True, bound=best_row["objective"], with_single_file=a.single_file)
+        row = evaluate(a.build, cand, always_doors=True, bound=best_row["objective"], with_single_file=a.single_file,
+                       with_verify=a.verify)
         w.writerow({k: (f"{v:.4g}" if isinstance(v, float) else v) for k, v in row.items()})
         fh.flush()
         if row["objective"] <= best_row["objective"]:
@@ -169,7 +221,7 @@ def es(a, rng, centre, w, fh):
             sigma = max(sigma * 1.5 ** -0.25, 0.01)
         print(f"{i + 1}/{a.samples} J {row['objective']:.3f} best {best_row['objective']:.3f} fd {best_row['fd_dev']} "
               f"doors {best_row.get('imo')} {best_row.get('weidmann')} r12 {best_row.get('rimea12')} slow "
-              f"{best_row.get('slow')} 1d {best_row.get('single_file')} sigma {sigma:.3f}", file=sys.stderr, flush=True)
+              f"{best_row.get('slow')} 1d {best_row.get('single_file')} verify {best_row.get('verify_failed')} sigma {sigma:.3f}", file=sys.stderr, flush=True)
     print({k: round(v, 4) for k, v in best.items()}, file=sys.stderr)
 
 
@@ -182,6 +234,9 @@ def main():
     ap.add_argument("--es", action="store_true",
                     help="(1+1) evolution strategy from the centre on the sum of squared violations")
     ap.add_argument("--single-file", action="store_true", help="the ES's objective includes rimea-16's band")
+    ap.add_argument("--verify", nargs="?", const="quick", choices=("quick", "full"),
+                    help="the ES's objective includes every check of pedroute verify [--quick] --model")
+    ap.add_argument("--sigma", type=float, default=0.2, help="the ES's first step (log-parameter sd)")
     ap.add_argument("--confirm", help="k=v,... : check one parameter set on every band with more seeds")
     ap.add_argument("--confirm-seeds", type=int, default=10)
     ap.add_argument("--around", help="CSV row to refine: comma-separated k=v; samples ±15 % around it")
@@ -192,7 +247,7 @@ def main():
         centre.update({k: float(v) for k, v in (kv.split("=") for kv in (a.around or a.confirm).split(","))})
     if a.confirm:
         return confirm(a.build, centre, a.confirm_seeds)
-    fields = list(BOX) + ["fd_dev", "fd_violation", "imo", "weidmann", "rimea12", "exit_vs_corridor", "slow", "single_file",
+    fields = list(BOX) + ["fd_dev", "fd_violation", "imo", "weidmann", "rimea12", "exit_vs_corridor", "slow", "single_file", "verify_failed",
                           "violation", "objective"]
     with open(a.out, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=fields)
