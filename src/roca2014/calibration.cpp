@@ -1,5 +1,7 @@
 #include "roca2014/calibration.hpp"
 
+#include "scenario/model_override.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,17 +11,23 @@ namespace pedroute {
 
 double CalibrationPoint::score() const { return std::max(std::abs(error_average), std::abs(error_last)); }
 
+Scenario calibration_scenario(const CaseStudyDimensions& dimensions, const ModelSettings* model) {
+  Scenario s = case_study_scenario(dimensions);
+  if (model != nullptr) apply_model(*model, s);
+  return s;
+}
+
 std::vector<CalibrationPoint> calibrate(const std::vector<double>& single_door_widths,
                                         const std::vector<double>& double_door_widths, int runs, std::uint64_t seed,
                                         int threads, const CalibrationTarget& target,
-                                        const std::function<void(int, int)>& progress) {
+                                        const std::function<void(int, int)>& progress, const ModelSettings* model) {
   std::vector<CalibrationPoint> points;
   const int total = static_cast<int>(single_door_widths.size() * double_door_widths.size());
   for (double ws : single_door_widths) {
     for (double wd : double_door_widths) {
       CalibrationPoint p;
       p.dimensions = {ws, wd};
-      const World world = build_world(case_study_scenario(p.dimensions));
+      const World world = build_world(calibration_scenario(p.dimensions, model));
       // Common random numbers: the same seeds at every point, so differences come from the geometry.
       const ColumnResult column = run_replications(world, RunOptions{}, runs, seed, threads);
       p.average = column.average;

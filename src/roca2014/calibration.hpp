@@ -27,10 +27,15 @@ struct CalibrationTarget {
   double tolerance = 0.05;   // ±5 %
 };
 
+// The case study at these door widths, with `model` applied where given (scenario/model_override.hpp,
+// `pedroute calibrate --model`); nullptr: the scenario's own model, the defaults.
+Scenario calibration_scenario(const CaseStudyDimensions& dimensions, const ModelSettings* model = nullptr);
+
 std::vector<CalibrationPoint> calibrate(const std::vector<double>& single_door_widths,
                                         const std::vector<double>& double_door_widths, int runs, std::uint64_t seed,
                                         int threads, const CalibrationTarget& target = {},
-                                        const std::function<void(int done, int total)>& progress = {});
+                                        const std::function<void(int done, int total)>& progress = {},
+                                        const ModelSettings* model = nullptr);
 
 // The point with the lowest score (ties: the first).
 const CalibrationPoint& best_point(const std::vector<CalibrationPoint>& points);

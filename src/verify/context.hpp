@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "scenario/model_override.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/simulation.hpp"
 
@@ -18,20 +19,11 @@ struct VerifyOptions {
   bool quick = false;
   int threads = 1;
   std::filesystem::path out;
-  // --model: the model the tests run with (its time step, parameters and per-type radii and parameters);
-  // nullopt: the defaults. The tests' populations (free speeds) are their own either way.
+  // --model: the model the tests run with (scenario/model_override.hpp: its time step, parameters and
+  // per-type radii and parameters); nullopt: the defaults. The tests' populations (free speeds) are their own.
   std::optional<ModelSettings> model;
   std::filesystem::path model_file;  // where `model` came from, for the report
 };
-
-// --model applied to a test's scenario: the model's time step and global parameters; each type the
-// model names (a built-in or one of its own) takes that type's parameters and radii; any other type
-// (a test's fixed-speed walkers) the global parameters and the radii of the model's "weidmann" type.
-// The test's speeds and run length stay.
-void apply_model(const ModelSettings& model, Scenario& scenario);
-
-// The type whose body and parameters walkers get that a test defines itself: the model's "weidmann".
-const PedestrianType& reference_type(const ModelSettings& model);
 
 class TestContext {
  public:

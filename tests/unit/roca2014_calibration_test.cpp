@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "roca2014/calibration.hpp"
+#include "scenario/scenario.hpp"
 
 namespace pedroute {
 namespace {
@@ -32,6 +33,25 @@ TEST(Calibration, CaseStudyDoorsHaveTheRequestedWidths) {
     EXPECT_NEAR(width, line.name.size() <= 8 ? 1.7 : 0.9, 1e-12) << line.name;  // "door-x12" vs "door-x30-y5"
   }
   EXPECT_NEAR(area_of(s.geometry.areas[0].polygon) * 2.5, 321.0, 1e-9);  // 2.5 P/m² in the origin
+}
+
+TEST(Calibration, AModelReachesEveryTypeOfTheCaseStudy) {
+  // `pedroute calibrate --model`: the door widths are the point's, the model the file's (as verify's).
+  ModelSettings model;
+  model.params.tau_s = 0.5;
+  model.types = builtin_pedestrian_types(model.params);
+  for (PedestrianType& t : model.types) t.radius_min = 0.18, t.radius_max = 0.23;
+  const Scenario plain = calibration_scenario({1.7, 0.9});
+  const Scenario with_model = calibration_scenario({1.7, 0.9}, &model);
+  EXPECT_EQ(scenario_to_json(plain), scenario_to_json(case_study_scenario({1.7, 0.9})));
+  EXPECT_EQ(with_model.geometry.lines.size(), plain.geometry.lines.size());
+  EXPECT_EQ(with_model.model.params.tau_s, 0.5);
+  ASSERT_FALSE(with_model.model.types.empty());
+  for (const PedestrianType& t : with_model.model.types) {
+    EXPECT_EQ(t.params.tau_s, 0.5) << t.name;
+    EXPECT_EQ(t.radius_min, 0.18) << t.name;
+    EXPECT_EQ(t.radius_max, 0.23) << t.name;
+  }
 }
 
 }  // namespace
