@@ -456,7 +456,7 @@ void Run::update_desired_directions() {
 // and in plans without any, it is the free speed.
 void Run::update_desired_speeds() {
   if (world_.stairs.empty()) return;
-  const int n = static_cast<int>(agents_.id.size());
+  const int n = static_cast<int>(agents_.size());
   desired_speed_.resize(agents_.size());
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& range) {
     for (int a = range.begin(); a < range.end(); ++a)

@@ -23,13 +23,9 @@ TestContext::TestContext(VerifyOptions options)
 World TestContext::scenario(const std::string& name, const Scenario& scenario, std::vector<std::string>& scenarios) const {
   const std::string relative = "scenarios/" + name + ".json";
   const std::filesystem::path path = options_.out / relative;
-  if (options_.model) {
-    Scenario with_model = scenario;
-    apply_model(*options_.model, with_model);
-    write_file_atomically(path, scenario_to_json(with_model));
-  } else {
-    write_file_atomically(path, scenario_to_json(scenario));
-  }
+  Scenario written = scenario;
+  if (options_.model) apply_model(*options_.model, written);
+  write_file_atomically(path, scenario_to_json(written));
   scenarios.push_back(relative);
   return build_world(load_scenario(path));
 }

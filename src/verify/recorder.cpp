@@ -2,7 +2,10 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "sim/line_flow.hpp"
+#include "verify/figures.hpp"
 
 namespace pedroute::verify {
 
@@ -32,15 +35,19 @@ void PathRecorder::write(const AgentsView& agents) {
   }
 }
 
-std::vector<double> walker_times(const TestContext& ctx, const World& world, int seeds, PathRecorder& first) {
-  std::vector<double> times;
-  for (int seed = 1; seed <= seeds; ++seed) {
+void judge_walker_times(const TestContext& ctx, const World& world, const std::function<std::string(int seed)>& label,
+                        double lo, double hi, TestResult& r) {
+  PathRecorder first(10);
+  for (int seed = 1, seeds = ctx.seeds(1, 5); seed <= seeds; ++seed) {
     PathRecorder local(10);
     const RunResult run = ctx.run(world, static_cast<std::uint64_t>(seed), seed == 1 ? &first : &local);
     const std::vector<double> a = crossing_times(run.lines[0]), b = crossing_times(run.lines[1]);
-    times.push_back(!a.empty() && !b.empty() ? b.front() - a.front() : NAN);
+    r.checks.push_back(make_check(label(seed), !a.empty() && !b.empty() ? b.front() - a.front() : NAN, lo, hi, "s"));
   }
-  return times;
+  const std::string fig = r.id + ".png";
+  render_paths(ctx.figure_path(fig), world.input.geometry, first.paths(), {}, fmt::format("{}: path of the pedestrian (seed 1)", r.id));
+  r.figures.push_back(TestContext::figure_ref(fig));
+  r.verdict = verdict_of(r.checks);
 }
 
 }  // namespace pedroute::verify

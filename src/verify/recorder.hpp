@@ -3,11 +3,14 @@
 // (RiMEA test 6 / IMO test 6: "nobody penetrates a boundary").
 #pragma once
 
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "scenario/scenario.hpp"
 #include "sim/frame_sink.hpp"
 #include "verify/context.hpp"
+#include "verify/verdict.hpp"
 
 namespace pedroute::verify {
 
@@ -33,9 +36,10 @@ class PathRecorder final : public FrameSink {
   long wall_crossings_ = 0, off_area_ = 0, checked_ = 0;
 };
 
-// Runs seeds 1..`seeds` of a world with one walker (RiMEA 1-3, IMO 1) and returns, per seed, the
-// time between its first crossings of counting lines 0 and 1 (NaN if it missed one); seed 1's path
-// is recorded in `first`.
-std::vector<double> walker_times(const TestContext& ctx, const World& world, int seeds, PathRecorder& first);
+// A test of one walker (RiMEA 1-3, IMO 1): for each seed, a check that the time between its first
+// crossings of counting lines 0 and 1 (NaN if it missed one) lies in [lo, hi], named label(seed);
+// seed 1's path as the test's figure <r.id>.png; the verdict.
+void judge_walker_times(const TestContext& ctx, const World& world, const std::function<std::string(int seed)>& label,
+                        double lo, double hi, TestResult& r);
 
 }  // namespace pedroute::verify

@@ -2,10 +2,8 @@
 // straight corridor.
 #include <fmt/format.h>
 
-#include "verify/figures.hpp"
 #include "verify/layouts.hpp"
 #include "verify/recorder.hpp"
-#include "verify/statistics.hpp"
 #include "verify/tests.hpp"
 
 namespace pedroute::verify {
@@ -27,16 +25,8 @@ TestResult corridor_test(const TestContext& ctx, const CorridorSpec& spec) {
                          spec.length, spec.width, spec.speed, spec.length);
   r.criterion = spec.criterion;
   const World world = ctx.scenario(spec.id, straight_corridor(spec.length, spec.width, spec.speed, spec.id), r.scenarios);
-  const int seeds = ctx.seeds(1, 5);
-  PathRecorder first(10);
-  const std::vector<double> times = walker_times(ctx, world, seeds, first);
-  for (int seed = 1; seed <= seeds; ++seed)
-    r.checks.push_back(make_check(fmt::format("time for {:g} m (seed {})", spec.length, seed), times[seed - 1], spec.lo, spec.hi, "s"));
-  const std::string fig = spec.id + ".png";
-  render_paths(ctx.figure_path(fig), world.input.geometry, first.paths(), {},
-               fmt::format("{}: path of the pedestrian (seed 1)", spec.id));
-  r.figures.push_back(TestContext::figure_ref(fig));
-  r.verdict = verdict_of(r.checks);
+  judge_walker_times(ctx, world, [&](int seed) { return fmt::format("time for {:g} m (seed {})", spec.length, seed); },
+                     spec.lo, spec.hi, r);
   return r;
 }
 

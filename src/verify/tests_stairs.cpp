@@ -35,16 +35,8 @@ TestResult flight_test(const TestContext& ctx, bool up) {
                             "takes about tau = 0.4 s).",
                             kFlight_m, kFlight_m, stair_speed, expected, kTolerance_s);
   const World world = ctx.scenario(r.id, stair_corridor(kFlight_m, kFlatSpeed, up, factor, r.id), r.scenarios);
-  const int seeds = ctx.seeds(1, 5);
-  PathRecorder first(10);
-  const std::vector<double> times = walker_times(ctx, world, seeds, first);
-  for (int seed = 1; seed <= seeds; ++seed)
-    r.checks.push_back(make_check(fmt::format("time on the flight (seed {})", seed), times[seed - 1],
-                                  expected - kTolerance_s, expected + kTolerance_s, "s"));
-  const std::string fig = r.id + ".png";
-  render_paths(ctx.figure_path(fig), world.input.geometry, first.paths(), {}, fmt::format("{}: path of the pedestrian (seed 1)", r.id));
-  r.figures.push_back(TestContext::figure_ref(fig));
-  r.verdict = verdict_of(r.checks);
+  judge_walker_times(ctx, world, [](int seed) { return fmt::format("time on the flight (seed {})", seed); },
+                     expected - kTolerance_s, expected + kTolerance_s, r);
   return r;
 }
 
