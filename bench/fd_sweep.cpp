@@ -1,17 +1,24 @@
 // Fundamental-diagram sweep in a periodic corridor (sim/periodic_corridor.hpp): prints one CSV
-// row per density with the speed, Weidmann's speed and the deviation, mean over seeds.
+// row per density with the speed, Weidmann's speed and the deviation, mean over seeds, and the
+// Jülich UO corridor experiment's speed band at that density (verify/corridor_band.hpp; empty
+// outside the experiment's densities). plot=FILE.png draws the sweep against both references.
 //
 //   fd_sweep [width=3] [length=60] [seeds=3] [rho=0.5,1,1.5,2,2.5,3,4] [v0=1.34] [v0_sd=0.26]
 //            [r_min=0.2] [r_max=0.25] [a_wall=] [b_wall=] [noise=] [search_radius=] [dt=0.05]
 //            [tau= a_iso= b_iso= lambda= a_mean= b_mean= vd= (reference parameters: diagnostics only)]
-//            [warmup=40] [measure=40]
+//            [warmup=40] [measure=40] [plot=FILE.png] [label=model]
+#include <fmt/format.h>
+
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
 #include <string>
 #include <string_view>
 
+#include "render/figures.hpp"
 #include "sim/periodic_corridor.hpp"
+#include "verify/corridor_band.hpp"
 #include "verify/statistics.hpp"
 
 int main(int argc, char** argv) {
@@ -19,7 +26,8 @@ int main(int argc, char** argv) {
   std::map<std::string, std::string> kv{{"width", "3"},    {"length", "60"}, {"seeds", "3"},
                                         {"rho", "0.5,1,1.5,2,2.5,3,4"},     {"v0", "1.34"},
                                         {"v0_sd", "0.26"}, {"r_min", "0.2"}, {"r_max", "0.25"},
-                                        {"warmup", "40"},  {"measure", "40"}, {"dt", "0.05"}};
+                                        {"warmup", "40"},  {"measure", "40"}, {"dt", "0.05"},
+                                        {"plot", ""},      {"label", "model"}};
   SocialForceParams p;
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
@@ -48,7 +56,8 @@ int main(int argc, char** argv) {
   c.warmup_s = std::stod(kv["warmup"]), c.measure_s = std::stod(kv["measure"]);
   c.dt_s = std::stod(kv["dt"]);
   const int seeds = std::stoi(kv["seeds"]);
-  std::printf("width_m,rho,speed,speed_min,speed_max,weidmann,deviation_pct,flow_per_m\n");
+  std::printf("width_m,rho,speed,speed_min,speed_max,weidmann,deviation_pct,flow_per_m,uo_v10,uo_v50,uo_v90\n");
+  Series model{fmt::format("{}, periodic {} m", kv["label"], kv["width"]), {}, {}, false, 0};
   std::stringstream list(kv["rho"]);
   for (std::string r; std::getline(list, r, ',');) {
     const double rho = std::stod(r);
@@ -58,8 +67,22 @@ int main(int argc, char** argv) {
       sum += f.speed / seeds, lo = std::min(lo, f.speed), hi = std::max(hi, f.speed), dens = f.density;
     }
     const double w = verify::weidmann_speed(dens);
-    std::printf("%.1f,%.3f,%.3f,%.3f,%.3f,%.3f,%+.1f,%.3f\n", c.width_m, dens, sum, lo, hi, w, 100.0 * (sum / w - 1.0), sum * dens);
+    std::printf("%.1f,%.3f,%.3f,%.3f,%.3f,%.3f,%+.1f,%.3f", c.width_m, dens, sum, lo, hi, w, 100.0 * (sum / w - 1.0), sum * dens);
+    if (const auto uo = verify::corridor_experiment_band_at(dens)) std::printf(",%.3f,%.3f,%.3f\n", uo->v10, uo->v50, uo->v90);
+    else std::printf(",,,\n");
     std::fflush(stdout);
+    model.x.push_back(dens), model.y.push_back(sum);
+  }
+  if (!kv["plot"].empty()) {
+    Series weidmann{"Weidmann (1993)", {}, {}, false, 1};
+    for (double d = 0.3; d <= 4.5; d += 0.05) weidmann.x.push_back(d), weidmann.y.push_back(verify::weidmann_speed(d));
+    Series v10{"UO experiment, 10 / 90 %", {}, {}, true, 2}, v50{"UO experiment, median", {}, {}, false, 2},
+        v90{"", {}, {}, true, 2};
+    for (const verify::CorridorBin& b : verify::corridor_experiment_band())
+      v10.x.push_back(b.rho), v10.y.push_back(b.v10), v50.x.push_back(b.rho), v50.y.push_back(b.v50),
+          v90.x.push_back(b.rho), v90.y.push_back(b.v90);
+    render_plot(kv["plot"], {model, weidmann, v50, v10, v90},
+                {"Speed against density", "density [P/m2]", "speed [m/s]", 900, 560, true});
   }
   return 0;
 }

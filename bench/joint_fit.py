@@ -5,9 +5,13 @@ reference parameters meet every band?") reports the answer. Nothing here changes
 
 Bands: the fundamental diagram in the periodic corridor (fd_sweep, 1 seed; ±30 % of Weidmann, speed
 falling), the door bands, RiMEA 12's corridor and late/middle ratio and the slow walkers (wall_sweep,
-2 seeds), and with --single-file rimea-16's ring at 0.5, 1.1, 1.5, 1.9 P/m (1 seed).
+2 seeds), with --single-file rimea-16's ring at 0.5, 1.1, 1.5, 1.9 P/m (1 seed), and with
+--corridor-experiment the Jülich UO corridor's 10-90 % band (docs/data/uo-corridor-band.csv) at 0.5-3.25 P/m²
+in a periodic corridor 1.8 m wide (1 seed): that makes the experiment a calibration target of the chain,
+so it no longer checks the result.
 
-  bench/joint_fit.py [BUILD_DIR] --es [--single-file] [--verify [quick|full]] [--around k=v,...] [--sigma S]
+  bench/joint_fit.py [BUILD_DIR] --es [--single-file] [--corridor-experiment] [--verify [quick|full]]
+                     [--around k=v,...] [--sigma S]
                      [--samples N] [--seed S] [--out F.csv]
       (1+1) evolution strategy from the reference set (or --around) on the sum of squared violations;
       --verify adds every failed check of `pedroute verify [--quick] --model` (but rimea-16 at 0.5 and
@@ -81,6 +85,15 @@ def doors(build, p, seeds=2):
     return out
 
 
+UO_RHO = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.25]
+
+
+def corridor_experiment(build, p):
+    """Speeds in a periodic corridor 1.8 m wide and fd_sweep's UO band (v10, v90) at UO_RHO."""
+    rows = run([f"{build}/fd_sweep", "seeds=1", "width=1.8", "rho=" + ",".join(map(str, UO_RHO))] + args_of(p))
+    return [(float(f[2]), float(f[8]), float(f[10])) for f in (r.split(",") for r in rows)]
+
+
 def violation(value, lo, hi):
     """How far outside [lo, hi], relative to the band's nearer end (0 inside)."""
     if value < lo:
@@ -97,7 +110,8 @@ def single_file(build, p, seeds, rho):
     return [v for _, v, _ in pts]
 
 
-def evaluate(build, p, always_doors=False, bound=math.inf, with_single_file=False, with_verify=False):
+def evaluate(build, p, always_doors=False, bound=math.inf, with_single_file=False, with_verify=False,
+             with_corridor=False):
     row = dict(p)
     pts = fd(build, p)
     devs = [d for _, _, d in pts]
@@ -115,6 +129,12 @@ def evaluate(build, p, always_doors=False, bound=math.inf, with_single_file=Fals
         row["single_file"] = " ".join(f"{v:.2f}" for v in speeds_1d)
         row["objective"] += sum(v * v for v in sf_viol)
         worst = max([worst] + sf_viol)
+    if with_corridor and row["objective"] <= bound:
+        uo = corridor_experiment(build, p)
+        uo_viol = [violation(v, lo, hi) for v, lo, hi in uo]
+        row["corridor_experiment"] = " ".join(f"{v:.2f}" for v, _, _ in uo)
+        row["objective"] += sum(v * v for v in uo_viol)
+        worst = max([worst] + uo_viol)
     # The doors only add to the objective: past the bound (the ES's best) the candidate is rejected anyway.
     if (worst > 0.0 and not always_doors) or row["objective"] > bound:
         row["violation"] = worst
@@ -207,12 +227,13 @@ def es(a, rng, centre, w, fh):
     def clip(p):
         return {k: min(max(v, BOX[k][0]), BOX[k][1]) for k, v in p.items()}
     best = clip(centre)
-    best_row = evaluate(a.build, best, always_doors=True, with_single_file=a.single_file, with_verify=a.verify)
+    best_row = evaluate(a.build, best, always_doors=True, with_single_file=a.single_file, with_verify=a.verify,
+                        with_corridor=a.corridor_experiment)
     sigma = a.sigma
     for i in range(a.samples):
         cand = clip({k: v * math.exp(rng.gauss(0, sigma)) for k, v in best.items()})
         row = evaluate(a.build, cand, always_doors=True, bound=best_row["objective"], with_single_file=a.single_file,
-                       with_verify=a.verify)
+                       with_verify=a.verify, with_corridor=a.corridor_experiment)
         w.writerow({k: (f"{v:.4g}" if isinstance(v, float) else v) for k, v in row.items()})
         fh.flush()
         if row["objective"] <= best_row["objective"]:
@@ -221,7 +242,7 @@ def es(a, rng, centre, w, fh):
             sigma = max(sigma * 1.5 ** -0.25, 0.01)
         print(f"{i + 1}/{a.samples} J {row['objective']:.3f} best {best_row['objective']:.3f} fd {best_row['fd_dev']} "
               f"doors {best_row.get('imo')} {best_row.get('weidmann')} r12 {best_row.get('rimea12')} slow "
-              f"{best_row.get('slow')} 1d {best_row.get('single_file')} verify {best_row.get('verify_failed')} sigma {sigma:.3f}", file=sys.stderr, flush=True)
+              f"{best_row.get('slow')} 1d {best_row.get('single_file')} uo {best_row.get('corridor_experiment')} verify {best_row.get('verify_failed')} sigma {sigma:.3f}", file=sys.stderr, flush=True)
     print({k: round(v, 4) for k, v in best.items()}, file=sys.stderr)
 
 
@@ -234,6 +255,8 @@ def main():
     ap.add_argument("--es", action="store_true",
                     help="(1+1) evolution strategy from the centre on the sum of squared violations")
     ap.add_argument("--single-file", action="store_true", help="the ES's objective includes rimea-16's band")
+    ap.add_argument("--corridor-experiment", action="store_true",
+                    help="the ES's objective includes the Jülich UO corridor's band (1.8 m periodic corridor)")
     ap.add_argument("--verify", nargs="?", const="quick", choices=("quick", "full"),
                     help="the ES's objective includes every check of pedroute verify [--quick] --model")
     ap.add_argument("--sigma", type=float, default=0.2, help="the ES's first step (log-parameter sd)")
@@ -247,7 +270,8 @@ def main():
         centre.update({k: float(v) for k, v in (kv.split("=") for kv in (a.around or a.confirm).split(","))})
     if a.confirm:
         return confirm(a.build, centre, a.confirm_seeds)
-    fields = list(BOX) + ["fd_dev", "fd_violation", "imo", "weidmann", "rimea12", "exit_vs_corridor", "slow", "single_file", "verify_failed",
+    fields = list(BOX) + ["fd_dev", "fd_violation", "imo", "weidmann", "rimea12", "exit_vs_corridor", "slow", "single_file", "corridor_experiment",
+                          "verify_failed",
                           "violation", "objective"]
     with open(a.out, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=fields)

@@ -5,6 +5,7 @@
 
 #include "render/figures.hpp"
 #include "sim/placement_error.hpp"
+#include "verify/corridor_band.hpp"
 #include "verify/layouts.hpp"
 #include "verify/statistics.hpp"
 #include "verify/tests.hpp"
@@ -46,7 +47,9 @@ TestResult rimea_4_fundamental_diagram(const TestContext& ctx) {
   r.criterion = "Guideline: the model reproduces the fundamental diagram (speed falls with density). Our numeric "
                 "check: the speed falls from each density to the next, and for every set density from 0.5 to 4 P/m2 "
                 "lies within +-30 % of Weidmann (1993) at the density measured (the band of the project's validation "
-                "test and issue #10, docs/simulation.md). Densities that cannot be placed are reported, not checked.";
+                "test and issue #10, docs/simulation.md). Densities that cannot be placed are reported, not checked. "
+                "Shown beside it, not judged: the speed band of a corridor experiment (Juelich UO, Zhang et al. "
+                "2011, corridor 1.8 m wide; docs/data/uo-corridor-band.csv).";
   Series measured{"measured", {}, {}, false, 0}, ref{"Weidmann (1993)", {}, {}, false, 1},
       lo{"-30 %", {}, {}, true, 1}, hi{"+30 %", {}, {}, true, 1};
   double previous = INFINITY;
@@ -68,8 +71,11 @@ TestResult rimea_4_fundamental_diagram(const TestContext& ctx) {
       r.notes.push_back(fmt::format("set density {:g} P/m2 not reached: {}", rho, e.what()));
       continue;
     }
-    r.notes.push_back(fmt::format("set {:g}: measured {:.2f} P/m2, {:.3f} m/s, Weidmann {:.3f} m/s ({:+.0f} %)", rho, d, v,
-                                  weidmann_speed(d), 100.0 * (v / weidmann_speed(d) - 1.0)));
+    std::string experiment = "outside the experiment's densities";
+    if (const auto uo = corridor_experiment_band_at(d))
+      experiment = fmt::format("UO experiment {:.3f}-{:.3f} m/s, median {:.3f}", uo->v10, uo->v90, uo->v50);
+    r.notes.push_back(fmt::format("set {:g}: measured {:.2f} P/m2, {:.3f} m/s, Weidmann {:.3f} m/s ({:+.0f} %); {}", rho, d,
+                                  v, weidmann_speed(d), 100.0 * (v / weidmann_speed(d) - 1.0), experiment));
     measured.x.push_back(d), measured.y.push_back(v);
     if (std::isfinite(previous))
       r.checks.push_back(make_check(fmt::format("speed change from the previous density to {:.2f} P/m2", d), v - previous,
@@ -86,7 +92,12 @@ TestResult rimea_4_fundamental_diagram(const TestContext& ctx) {
     ref.x.push_back(d), ref.y.push_back(w);
     if (d <= 4.0) lo.x.push_back(d), lo.y.push_back(0.7 * w), hi.x.push_back(d), hi.y.push_back(1.3 * w);
   }
-  render_plot(ctx.figure_path("rimea-4.png"), {measured, ref, lo, hi},
+  Series uo50{"UO experiment, median", {}, {}, false, 2}, uo10{"UO experiment, 10 / 90 %", {}, {}, true, 2},
+      uo90{"", {}, {}, true, 2};
+  for (const CorridorBin& b : corridor_experiment_band())
+    uo50.x.push_back(b.rho), uo50.y.push_back(b.v50), uo10.x.push_back(b.rho), uo10.y.push_back(b.v10),
+        uo90.x.push_back(b.rho), uo90.y.push_back(b.v90);
+  render_plot(ctx.figure_path("rimea-4.png"), {measured, ref, lo, hi, uo50, uo10, uo90},
               {"rimea-4: speed against density", "density [P/m2]", "speed [m/s]", 900, 520, true});
   r.figures.push_back(TestContext::figure_ref("rimea-4.png"));
   r.verdict = verdict_of(r.checks);

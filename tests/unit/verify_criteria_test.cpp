@@ -1,8 +1,8 @@
 // The verification suite's criteria helpers against independent values: the Kolmogorov–Smirnov
 // distance of samples whose value is known analytically, its tabulated critical values, Weidmann's
 // relation at its end points, flows of evenly spaced crossings, interval checks and verdicts, and
-// the wall-crossing recorder on a hand-made step through a wall, and the single-file band against the
-// data file it is copied from.
+// the wall-crossing recorder on a hand-made step through a wall, and the single-file and corridor
+// bands against the data files they are copied from.
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "verify/corridor_band.hpp"
 #include "verify/recorder.hpp"
 #include "verify/single_file_band.hpp"
 #include "verify/statistics.hpp"
@@ -47,6 +48,51 @@ TEST(VerifySingleFile, BandIsTheDataFileAndOrdered) {
       EXPECT_DOUBLE_EQ(band[k].rho_min, band[k - 1].rho_max);  // contiguous bins
     }
   }
+}
+
+TEST(VerifyCorridorBand, BandIsTheDataFileOnTheAreasDensities) {
+  // The compiled band is docs/data/uo-corridor-band.csv, row for row (scripts/corridor_fd_band
+  // writes it); its densities are the classic density N / 3.6 m² of N = 1, 2, … people.
+  std::ifstream in(std::string(PEDROUTE_SOURCE_DIR) + "/docs/data/uo-corridor-band.csv");
+  ASSERT_TRUE(in.good());
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line[0] == 'r') continue;
+    std::stringstream cells(line);
+    std::vector<double> row;
+    for (std::string c; std::getline(cells, c, ',');) row.push_back(std::stod(c));
+    rows.push_back(row);
+  }
+  const auto band = corridor_experiment_band();
+  ASSERT_EQ(band.size(), rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    ASSERT_EQ(rows[k].size(), 6u);
+    EXPECT_DOUBLE_EQ(band[k].rho, rows[k][0]);
+    EXPECT_NEAR(band[k].rho, rows[k][1] / 3.6, 5e-5);
+    EXPECT_EQ(rows[k][1], static_cast<double>(k + 1));  // one row per head count, none missing
+    EXPECT_GE(rows[k][2], 50.0);                        // frames with that count
+    EXPECT_DOUBLE_EQ(band[k].v10, rows[k][3]);
+    EXPECT_DOUBLE_EQ(band[k].v50, rows[k][4]);
+    EXPECT_DOUBLE_EQ(band[k].v90, rows[k][5]);
+    EXPECT_LE(band[k].v10, band[k].v50);
+    EXPECT_LE(band[k].v50, band[k].v90);
+  }
+}
+
+TEST(VerifyCorridorBand, InterpolatesBetweenDensitiesAndNotBeyond) {
+  const auto band = corridor_experiment_band();
+  const CorridorBin& a = band[3];
+  const CorridorBin& b = band[4];
+  const auto mid = corridor_experiment_band_at(0.5 * (a.rho + b.rho));
+  ASSERT_TRUE(mid.has_value());
+  EXPECT_NEAR(mid->v10, 0.5 * (a.v10 + b.v10), 1e-12);
+  EXPECT_NEAR(mid->v50, 0.5 * (a.v50 + b.v50), 1e-12);
+  EXPECT_NEAR(mid->v90, 0.5 * (a.v90 + b.v90), 1e-12);
+  const auto at = corridor_experiment_band_at(a.rho);
+  ASSERT_TRUE(at.has_value());
+  EXPECT_DOUBLE_EQ(at->v50, a.v50);
+  EXPECT_FALSE(corridor_experiment_band_at(0.5 * band.front().rho).has_value());
+  EXPECT_FALSE(corridor_experiment_band_at(band.back().rho + 0.01).has_value());
 }
 
 TEST(VerifyStatistics, KsDistanceOfMidpointQuantilesIsHalfOverN) {
