@@ -20,10 +20,9 @@
 namespace pedroute::verify {
 namespace {
 
-TEST(VerifySingleFile, BandIsTheDataFileAndOrdered) {
-  // The compiled band is docs/data/rimea16-band.csv, row for row (scripts/rimea16_band writes it).
-  std::ifstream in(std::string(PEDROUTE_SOURCE_DIR) + "/docs/data/rimea16-band.csv");
-  ASSERT_TRUE(in.good());
+// The numeric rows of a CSV in docs/data/ (comments and the header, which starts with "r", skipped).
+std::vector<std::vector<double>> data_rows(const std::string& name) {
+  std::ifstream in(std::string(PEDROUTE_SOURCE_DIR) + "/docs/data/" + name);
   std::vector<std::vector<double>> rows;
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#' || line[0] == 'r') continue;
@@ -32,6 +31,13 @@ TEST(VerifySingleFile, BandIsTheDataFileAndOrdered) {
     for (std::string c; std::getline(cells, c, ',');) row.push_back(std::stod(c));
     rows.push_back(row);
   }
+  return rows;
+}
+
+TEST(VerifySingleFile, BandIsTheDataFileAndOrdered) {
+  // The compiled band is docs/data/rimea16-band.csv, row for row (scripts/rimea16_band writes it).
+  const auto rows = data_rows("rimea16-band.csv");
+  ASSERT_FALSE(rows.empty());
   const auto band = single_file_band();
   ASSERT_EQ(band.size(), rows.size());
   for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -53,16 +59,8 @@ TEST(VerifySingleFile, BandIsTheDataFileAndOrdered) {
 TEST(VerifyCorridorBand, BandIsTheDataFileOnTheAreasDensities) {
   // The compiled band is docs/data/uo-corridor-band.csv, row for row (scripts/corridor_fd_band
   // writes it); its densities are the classic density N / 3.6 m² of N = 1, 2, … people.
-  std::ifstream in(std::string(PEDROUTE_SOURCE_DIR) + "/docs/data/uo-corridor-band.csv");
-  ASSERT_TRUE(in.good());
-  std::vector<std::vector<double>> rows;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#' || line[0] == 'r') continue;
-    std::stringstream cells(line);
-    std::vector<double> row;
-    for (std::string c; std::getline(cells, c, ',');) row.push_back(std::stod(c));
-    rows.push_back(row);
-  }
+  const auto rows = data_rows("uo-corridor-band.csv");
+  ASSERT_FALSE(rows.empty());
   const auto band = corridor_experiment_band();
   ASSERT_EQ(band.size(), rows.size());
   for (std::size_t k = 0; k < rows.size(); ++k) {
