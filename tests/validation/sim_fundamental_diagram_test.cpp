@@ -3,13 +3,15 @@
 // (sim/periodic_corridor.hpp), from a jittered hexagonal lattice, 40 s to the steady
 // state and 40 s of averaging, 3 seeds. The mean speed must fall with density and lie within ±30 % of
 // Weidmann (1993): v(ρ) = 1.34·(1 − exp(−1.913·(1/ρ − 1/5.4))) from 0.5 to 4 P/m² — except at 2.5
-// and 3 P/m², where the model is known to be too fast (see the test).
+// and 3 P/m², where the model is known to be too fast (see the test). The same model in a corridor
+// 1.8 m wide against a corridor experiment's speed band (the Jülich UO runs, Zhang et al. 2011).
 #include <cmath>
 #include <cstdio>
 
 #include <gtest/gtest.h>
 
 #include "sim/periodic_corridor.hpp"
+#include "verify/corridor_band.hpp"
 #include "verify/statistics.hpp"
 
 namespace pedroute {
@@ -36,6 +38,34 @@ TEST(SimFundamentalDiagram, SpeedFallsWithDensityNearWeidmann) {
     // radius, time step, search radius or wall setting changes that shape (the scans in the docs).
     const bool known_deviation = rho == 2.5 || rho == 3.0;
     EXPECT_LT(speed, (known_deviation ? 1.55 : 1.3) * ref) << "rho " << rho;
+  }
+}
+
+TEST(SimFundamentalDiagram, CorridorExperimentBandHoldsBetweenItsEnds) {
+  // The experiment's corridor is 1.8 m wide; its band is 10–90 % of the frames at each density
+  // (docs/data/uo-corridor-band.csv, docs/simulation.md "Against a corridor experiment").
+  PeriodicCorridor c;
+  c.width_m = 1.8;
+  const SocialForceParams params;
+  for (double rho : {0.5, 1.0, 1.5, 2.0, 2.25, 2.5, 2.75, 3.0, 3.25, 3.5}) {
+    double speed = 0.0;
+    for (std::uint64_t seed : {1, 2, 3}) speed += periodic_fd(rho, seed, params, c).speed / 3.0;
+    const auto band = verify::corridor_experiment_band_at(rho);
+    ASSERT_TRUE(band.has_value()) << rho;
+    std::printf("rho %.2f P/m2: speed %.3f m/s, experiment %.3f-%.3f m/s\n", rho, speed, band->v10, band->v90);
+    // KNOWN DEVIATIONS, not passes (docs/simulation.md, "Open problems"): below the band at 0.5–1 P/m²
+    // (the mean term's drag at 1–2 m, ~25 % under the experiment's median) and above it at 2.5–3.25
+    // P/m² (B_iso's short decay, as against Weidmann). There the test guards only against them
+    // getting worse; in between, and at 3.5 P/m², it asserts the band.
+    if (rho <= 1.0) {
+      EXPECT_GT(speed, 0.8 * band->v10) << "rho " << rho;
+    } else if (rho >= 2.5 && rho <= 3.25) {
+      EXPECT_LT(speed, 1.3 * band->v90) << "rho " << rho;
+      EXPECT_GT(speed, band->v10) << "rho " << rho;
+    } else {
+      EXPECT_GE(speed, band->v10) << "rho " << rho;
+      EXPECT_LE(speed, band->v90) << "rho " << rho;
+    }
   }
 }
 
