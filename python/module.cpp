@@ -31,6 +31,7 @@
 #include "run_result.hpp"
 #include "simulation.hpp"
 #include "study.hpp"
+#include "verify.hpp"
 
 namespace py = pybind11;
 using namespace pedroute;
@@ -353,6 +354,13 @@ PYBIND11_MODULE(pedroute, m) {
         "configuration file (docs/study.md) or its dict. Returns {'table1': table1.json as a dict, 'runs': {column: "
         "{field: array}} from runs.csv, 'assignment': {start: ...} from assignment_*.json, 'out': the directory or None}. "
         "Ctrl-C stops it after the runs in flight (KeyboardInterrupt).");
+  m.def("verify", &pedroute::python::verify, py::arg("out") = py::none(), py::arg("quick") = false,
+        py::arg("model") = py::none(), py::arg("threads") = 0,
+        "The verification suite of `pedroute verify [--quick] [--model FILE]` (RiMEA, IMO MSC.1/Circ.1533, the "
+        "bottleneck band; docs/verification.md), written to `out` (a temporary directory when None). model: None, a "
+        "scenario or model file's path, or its dict (only its 'model' section is read). Returns {'results': "
+        "results.json as a dict, 'passed', 'failed', 'not_applicable', 'out': the directory or None}; failed tests "
+        "are results, not exceptions. Ctrl-C stops it before the next test (KeyboardInterrupt).");
   m.def("simulate", &simulate_py, py::arg("scenario"), py::arg("seed") = 1, py::arg("dynamic_potential") = false,
         py::arg("threads") = 1, py::arg("fps") = 0.0, py::arg("callback") = py::none(), py::arg("callback_every") = 0,
         "One run, as a RunResult: summary (dict), trajectories (structured array frame, time, id, x, y, vx, vy) at "

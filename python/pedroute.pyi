@@ -106,6 +106,15 @@ def assign(
 ) -> dict[str, Any]:
     """Iterations as arrays: shares, counts, mean_travel_time_s (iterations × routes), relative_gap, spread_s, overall_mean_s."""
 
+def verify(
+    out: Optional[str | os.PathLike[str]] = None,
+    quick: bool = False,
+    model: Optional[str | os.PathLike[str] | dict[str, Any]] = None,
+    threads: int = 0,
+) -> dict[str, Any]:
+    """`pedroute verify [--quick] [--model]` into `out` (temporary when None): {'results': results.json as a dict,
+    'passed': int, 'failed': int, 'not_applicable': int, 'out': str | None}. Ctrl-C raises KeyboardInterrupt."""
+
 def study(
     scenario: Scenario,
     replications: int = 100,

@@ -4,18 +4,16 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <exception>
 #include <filesystem>
-#include <future>
 #include <map>
-#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "common/csv.hpp"
 #include "common/files.hpp"
+#include "interruptible.hpp"
 #include "study/study.hpp"
 
 namespace pedroute::python {
@@ -78,32 +76,6 @@ StudyConfig study_config(const py::object& config) {
   return load_study_config(py::str(config).cast<std::string>());
 }
 
-// run_study in a worker while this (the main) thread watches for Ctrl-C every 0.1 s.
-void run_interruptibly(const Scenario& scenario, const StudyConfig& config, StudyOptions options) {
-  std::atomic<bool> stop{false};
-  options.stop = &stop;
-  std::optional<py::error_already_set> interrupted;
-  {
-    py::gil_scoped_release release;
-    std::future<void> done = std::async(std::launch::async, [&] { run_study(scenario, config, options); });
-    while (done.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready) {
-      py::gil_scoped_acquire gil;
-      if (!interrupted && PyErr_CheckSignals() != 0) {
-        interrupted.emplace();  // takes the KeyboardInterrupt until the study has stopped
-        stop = true;
-      }
-    }
-    if (!interrupted) {
-      done.get();  // rethrows the study's own error
-      return;
-    }
-    try {
-      done.get();
-    } catch (const StudyInterrupted&) {
-    }
-  }
-  throw *interrupted;
-}
 
 }  // namespace
 
@@ -122,7 +94,11 @@ py::dict study(const Scenario& scenario, int replications, std::uint64_t seed, c
   };
   py::dict result;
   try {
-    run_interruptibly(scenario, columns, options);
+    run_interruptibly<StudyInterrupted>([&](const std::atomic<bool>& stop) {
+      StudyOptions o = options;
+      o.stop = &stop;
+      run_study(scenario, columns, o);
+    });
     result["table1"] = json_file(dir / "table1.json");
     result["runs"] = runs_by_column(dir / "runs.csv");
     std::vector<std::string> starts;  // assignment_<start>.json

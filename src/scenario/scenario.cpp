@@ -726,12 +726,16 @@ Scenario load_scenario(const std::filesystem::path& path) {
   return s;
 }
 
-ModelSettings load_model_section(const std::filesystem::path& path) {
-  const Parser P(path.string());
-  const json root = parse_json(P, read_input(path));
+ModelSettings parse_model_section(const std::string& json_text, const std::string& file_label) {
+  const Parser P(file_label);
+  const json root = parse_json(P, json_text);
   if (!root.is_object()) P.fail("/", fmt::format("expected an object, got {}", type_name(root)));
   if (!root.contains("model")) P.fail("/", "missing required key 'model'");
   return parse_model(P, root["model"], "/model");
+}
+
+ModelSettings load_model_section(const std::filesystem::path& path) {
+  return parse_model_section(read_input(path), path.string());
 }
 
 std::string scenario_to_json(const Scenario& s) {

@@ -30,6 +30,8 @@ std::string scenario_to_json(const Scenario& scenario);               // round-t
 // checked as in a scenario; the file's other keys are not read. `pedroute verify --model` runs its
 // tests with it (docs/verification.md).
 ModelSettings load_model_section(const std::filesystem::path& path);
+// The same from JSON text; errors name `file_label` (e.g. "<dict>" for Python's dicts).
+ModelSettings parse_model_section(const std::string& json_text, const std::string& file_label);
 
 // validate() (validate.hpp), then the world of the scenario (sim/world.hpp): declared beside the type,
 // so every scenario — from a file or built in code — is checked before it runs. with_dynamic_potential:

@@ -3,6 +3,7 @@
 // exactly what `pedroute simulate DIR/scenarios/<name>.json` reruns) and running seeds.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -23,6 +24,8 @@ struct VerifyOptions {
   // per-type radii and parameters); nullopt: the defaults. The tests' populations (free speeds) are their own.
   std::optional<ModelSettings> model;
   std::filesystem::path model_file;  // where `model` came from, for the report
+  // Set from outside (Python's Ctrl-C): the run stops before the next test, no report written.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 class TestContext {

@@ -35,6 +35,7 @@ VerifySummary run_verification(const VerifyOptions& options) {
   VerifySummary summary;
   Progress progress(options.quick ? "verify --quick" : "verify", static_cast<long>(steps.size()));
   for (std::size_t k = 0; k < steps.size(); ++k) {
+    if (options.stop != nullptr && options.stop->load()) throw VerifyInterrupted();
     progress.update(static_cast<long>(k), steps[k].label);
     for (TestResult& r : steps[k].run(ctx)) summary.results.push_back(std::move(r));
   }

@@ -516,3 +516,38 @@ def test_docs_python_md_example_runs(tmp_path):
     env = dict(os.environ, MPLBACKEND="Agg")
     subprocess.run(["/usr/bin/python3", "-c", code], check=True, cwd=tmp_path, env=env)
     assert (tmp_path / "trajectories.png").stat().st_size > 10000
+
+
+def test_verify_quick_is_the_cli_s_report_and_leaves_no_files(tmp_path, monkeypatch):
+    cli = tmp_path / "cli"
+    r = subprocess.run([BIN, "verify", "--quick", "--threads", "2", "--out", str(cli)], capture_output=True, text=True)
+    assert r.returncode in (0, 1), r.stderr
+    want = json.loads((cli / "results.json").read_text())
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "tmp"))
+    (tmp_path / "tmp").mkdir()
+    got = pedroute.verify(quick=True, threads=2)
+    assert got["out"] is None
+    assert list((tmp_path / "tmp").iterdir()) == []
+    verdicts = [t["verdict"] for t in got["results"]["tests"]]
+    assert (got["passed"], got["failed"], got["not_applicable"]) == (
+        verdicts.count("pass"), verdicts.count("fail"), verdicts.count("not applicable"))
+    assert (got["failed"] > 0) == (r.returncode == 1)  # the CLI's exit status says the same
+    want.pop("seconds")
+    got["results"].pop("seconds")
+    assert got["results"] == want  # every check, note and verdict as the CLI measured it
+
+
+def test_verify_model_errors_name_the_pointer_and_ctrl_c_stops_it(tmp_path):
+    with pytest.raises(pedroute.ScenarioError) as e:
+        pedroute.verify(out=tmp_path / "bad", model={"model": {"parameters": {"tau_s": -1}}})
+    assert (e.value.file, e.value.pointer) == ("<dict>", "/model/parameters/tau_s")
+    assert not (tmp_path / "bad").exists()  # checked before anything is written
+    with pytest.raises(pedroute.ScenarioError) as e:
+        pedroute.verify(out=tmp_path / "bad", model=tmp_path / "missing.json")
+    assert e.value.file.endswith("missing.json")
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        pedroute.verify(out=tmp_path / "stopped", quick=True, threads=2)
+    timer.join()
+    assert not (tmp_path / "stopped" / "results.json").exists()  # stopped before the report

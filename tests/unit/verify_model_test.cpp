@@ -108,6 +108,27 @@ TEST(VerifyModel, AScenarioFileGivesItsModelSectionAndNothingElseIsRead) {
   EXPECT_EQ(load_model_section(write_temp("pedroute_verify_model_badgeo.json", j.dump())).params.tau_s, 0.45);
 }
 
+TEST(VerifyModel, TextAndFileGiveTheSameModelAndTheTextsLabelInErrors) {
+  const ModelSettings from_file = load_model_section(write_temp("pedroute_verify_model_text.json", kModel));
+  const ModelSettings from_text = parse_model_section(kModel, "<dict>");
+  EXPECT_EQ(from_text.time_step_s, from_file.time_step_s);
+  EXPECT_EQ(from_text.params.tau_s, from_file.params.tau_s);
+  EXPECT_EQ(from_text.params.a_iso, from_file.params.a_iso);
+  ASSERT_EQ(from_text.types.size(), from_file.types.size());
+  for (std::size_t k = 0; k < from_text.types.size(); ++k) {
+    EXPECT_EQ(from_text.types[k].name, from_file.types[k].name);
+    EXPECT_EQ(from_text.types[k].radius_min, from_file.types[k].radius_min);
+    EXPECT_EQ(from_text.types[k].params.b_iso, from_file.types[k].params.b_iso);
+  }
+  try {
+    (void)parse_model_section(R"({"model": {"parameters": {"tau_s": -1}}})", "<dict>");
+    ADD_FAILURE() << "accepted a negative tau";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.file(), "<dict>");
+    EXPECT_EQ(e.pointer(), "/model/parameters/tau_s");
+  }
+}
+
 std::string pointer_of(const std::string& name, const std::string& text) {
   try {
     (void)load_model_section(write_temp(name, text));
