@@ -14,6 +14,7 @@
 #include "common/csv.hpp"
 #include "common/files.hpp"
 #include "interruptible.hpp"
+#include "output_dir.hpp"
 #include "study/study.hpp"
 
 namespace pedroute::python {
@@ -83,39 +84,29 @@ py::dict study(const Scenario& scenario, int replications, std::uint64_t seed, c
                int assignment_replications, const py::object& config) {
   if (replications < 1) throw py::value_error("study: replications must be >= 1");
   const StudyConfig columns = study_config(config);
-  const bool temporary = out.is_none();
-  const fs::path dir = temporary ? fs::path(py::module_::import("tempfile").attr("mkdtemp")().cast<std::string>()) / "study"
-                                 : fs::path(py::str(out).cast<std::string>());
+  const OutputDir dir(out, "study");
   // resume as `pedroute study`: a call after Ctrl-C resumes the finished stages.
-  const StudyOptions options{.out = dir, .runs = replications, .threads = threads, .seed = seed,
-                             .assignment_replications = assignment_replications, .resume = !temporary, .stop = nullptr};
-  auto remove_temporary = [&] {
-    if (temporary) py::module_::import("shutil").attr("rmtree")(dir.parent_path().string(), true);
-  };
+  const StudyOptions options{.out = dir.path(), .runs = replications, .threads = threads, .seed = seed,
+                             .assignment_replications = assignment_replications, .resume = !dir.temporary(),
+                             .stop = nullptr};
+  run_interruptibly<StudyInterrupted>([&](const std::atomic<bool>& stop) {
+    StudyOptions o = options;
+    o.stop = &stop;
+    run_study(scenario, columns, o);
+  });
   py::dict result;
-  try {
-    run_interruptibly<StudyInterrupted>([&](const std::atomic<bool>& stop) {
-      StudyOptions o = options;
-      o.stop = &stop;
-      run_study(scenario, columns, o);
-    });
-    result["table1"] = json_file(dir / "table1.json");
-    result["runs"] = runs_by_column(dir / "runs.csv");
-    std::vector<std::string> starts;  // assignment_<start>.json
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      const std::string name = entry.path().filename().string();
-      if (name.starts_with("assignment_") && name.ends_with(".json")) starts.push_back(name.substr(11, name.size() - 16));
-    }
-    std::sort(starts.begin(), starts.end());
-    py::dict assignment;
-    for (const std::string& start : starts) assignment[py::str(start)] = json_file(dir / ("assignment_" + start + ".json"));
-    result["assignment"] = assignment;
-    result["out"] = temporary ? py::none() : py::object(py::str(dir.string()));
-  } catch (...) {
-    remove_temporary();
-    throw;
+  result["table1"] = json_file(dir.path() / "table1.json");
+  result["runs"] = runs_by_column(dir.path() / "runs.csv");
+  std::vector<std::string> starts;  // assignment_<start>.json
+  for (const auto& entry : fs::directory_iterator(dir.path())) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with("assignment_") && name.ends_with(".json")) starts.push_back(name.substr(11, name.size() - 16));
   }
-  remove_temporary();
+  std::sort(starts.begin(), starts.end());
+  py::dict assignment;
+  for (const std::string& start : starts) assignment[py::str(start)] = json_file(dir.path() / ("assignment_" + start + ".json"));
+  result["assignment"] = assignment;
+  result["out"] = dir.returned();
   return result;
 }
 

@@ -8,13 +8,13 @@
 
 #include "common/files.hpp"
 #include "interruptible.hpp"
+#include "output_dir.hpp"
 #include "scenario/scenario.hpp"
 #include "verify/runner.hpp"
 
 namespace pedroute::python {
 
 namespace py = pybind11;
-namespace fs = std::filesystem;
 
 py::dict verify(const py::object& out, bool quick, const py::object& model, int threads) {
   if (threads < 0) throw py::value_error("verify: threads must be >= 0 (0: all cores)");
@@ -29,31 +29,20 @@ py::dict verify(const py::object& out, bool quick, const py::object& model, int 
     options.model = load_model_section(path);
     options.model_file = path;
   }
-  const bool temporary = out.is_none();
-  const fs::path dir = temporary ? fs::path(py::module_::import("tempfile").attr("mkdtemp")().cast<std::string>()) / "verify"
-                                 : fs::path(py::str(out).cast<std::string>());
-  options.out = dir;
-  auto remove_temporary = [&] {
-    if (temporary) py::module_::import("shutil").attr("rmtree")(dir.parent_path().string(), true);
-  };
+  const OutputDir dir(out, "verify");
+  options.out = dir.path();
+  verify::VerifySummary summary;
+  run_interruptibly<verify::VerifyInterrupted>([&](const std::atomic<bool>& stop) {
+    verify::VerifyOptions o = options;
+    o.stop = &stop;
+    summary = verify::run_verification(o);
+  });
   py::dict result;
-  try {
-    verify::VerifySummary summary;
-    run_interruptibly<verify::VerifyInterrupted>([&](const std::atomic<bool>& stop) {
-      verify::VerifyOptions o = options;
-      o.stop = &stop;
-      summary = verify::run_verification(o);
-    });
-    result["results"] = py::module_::import("json").attr("loads")(read_file(dir / "results.json"));
-    result["passed"] = summary.passed;
-    result["failed"] = summary.failed;
-    result["not_applicable"] = summary.not_applicable;
-    result["out"] = temporary ? py::none() : py::object(py::str(dir.string()));
-  } catch (...) {
-    remove_temporary();
-    throw;
-  }
-  remove_temporary();
+  result["results"] = py::module_::import("json").attr("loads")(read_file(dir.path() / "results.json"));
+  result["passed"] = summary.passed;
+  result["failed"] = summary.failed;
+  result["not_applicable"] = summary.not_applicable;
+  result["out"] = dir.returned();
   return result;
 }
 
