@@ -19,6 +19,7 @@
 #include "render/figures.hpp"
 #include "sim/periodic_corridor.hpp"
 #include "verify/corridor_band.hpp"
+#include "verify/figures.hpp"
 #include "verify/statistics.hpp"
 
 int main(int argc, char** argv) {
@@ -76,12 +77,9 @@ int main(int argc, char** argv) {
   if (!kv["plot"].empty()) {
     Series weidmann{"Weidmann (1993)", {}, {}, false, 1};
     for (double d = 0.3; d <= 4.5; d += 0.05) weidmann.x.push_back(d), weidmann.y.push_back(verify::weidmann_speed(d));
-    Series v10{"UO experiment, 10 / 90 %", {}, {}, true, 2}, v50{"UO experiment, median", {}, {}, false, 2},
-        v90{"", {}, {}, true, 2};
-    for (const verify::CorridorBin& b : verify::corridor_experiment_band())
-      v10.x.push_back(b.rho), v10.y.push_back(b.v10), v50.x.push_back(b.rho), v50.y.push_back(b.v50),
-          v90.x.push_back(b.rho), v90.y.push_back(b.v90);
-    render_plot(kv["plot"], {model, weidmann, v50, v10, v90},
+    std::vector<Series> series{model, weidmann};
+    for (Series& s : verify::corridor_experiment_series(2)) series.push_back(std::move(s));
+    render_plot(kv["plot"], series,
                 {"Speed against density", "density [P/m2]", "speed [m/s]", 900, 560, true});
   }
   return 0;

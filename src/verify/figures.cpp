@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "verify/corridor_band.hpp"
+
 namespace pedroute::verify {
 
 namespace {
@@ -48,6 +50,18 @@ std::vector<Series> band(const std::string& label, double x0, double x1, double 
   s.push_back({label + " (lower)", {x0, x1}, {lo, lo}, true, colour_index});
   s.push_back({label + " (upper)", {x0, x1}, {hi, hi}, true, colour_index});
   return s;
+}
+
+std::vector<Series> corridor_experiment_series(int colour_index) {
+  Series v50{"UO experiment, median", {}, {}, false, colour_index};
+  Series v10{"UO experiment, 10 / 90 %", {}, {}, true, colour_index};
+  Series v90{"", {}, {}, true, colour_index};
+  for (const CorridorBin& b : corridor_experiment_band()) {
+    v50.x.push_back(b.rho), v50.y.push_back(b.v50);
+    v10.x.push_back(b.rho), v10.y.push_back(b.v10);
+    v90.x.push_back(b.rho), v90.y.push_back(b.v90);
+  }
+  return {v50, v10, v90};
 }
 
 }  // namespace pedroute::verify

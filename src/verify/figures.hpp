@@ -23,4 +23,8 @@ std::vector<int> groups_of(const RunResult& run);
 // A horizontal band [lo, hi] over [x0, x1] as two dashed series, for plots against a criterion.
 std::vector<Series> band(const std::string& label, double x0, double x1, double lo, double hi, int colour_index);
 
+// The UO corridor experiment's speed band against density (corridor_band.hpp): median, then the
+// 10 % and 90 % lines dashed (one legend entry for both).
+std::vector<Series> corridor_experiment_series(int colour_index);
+
 }  // namespace pedroute::verify

@@ -6,6 +6,7 @@
 #include "render/figures.hpp"
 #include "sim/placement_error.hpp"
 #include "verify/corridor_band.hpp"
+#include "verify/figures.hpp"
 #include "verify/layouts.hpp"
 #include "verify/statistics.hpp"
 #include "verify/tests.hpp"
@@ -92,12 +93,9 @@ TestResult rimea_4_fundamental_diagram(const TestContext& ctx) {
     ref.x.push_back(d), ref.y.push_back(w);
     if (d <= 4.0) lo.x.push_back(d), lo.y.push_back(0.7 * w), hi.x.push_back(d), hi.y.push_back(1.3 * w);
   }
-  Series uo50{"UO experiment, median", {}, {}, false, 2}, uo10{"UO experiment, 10 / 90 %", {}, {}, true, 2},
-      uo90{"", {}, {}, true, 2};
-  for (const CorridorBin& b : corridor_experiment_band())
-    uo50.x.push_back(b.rho), uo50.y.push_back(b.v50), uo10.x.push_back(b.rho), uo10.y.push_back(b.v10),
-        uo90.x.push_back(b.rho), uo90.y.push_back(b.v90);
-  render_plot(ctx.figure_path("rimea-4.png"), {measured, ref, lo, hi, uo50, uo10, uo90},
+  std::vector<Series> series{measured, ref, lo, hi};
+  for (Series& s : corridor_experiment_series(2)) series.push_back(std::move(s));
+  render_plot(ctx.figure_path("rimea-4.png"), series,
               {"rimea-4: speed against density", "density [P/m2]", "speed [m/s]", 900, 520, true});
   r.figures.push_back(TestContext::figure_ref("rimea-4.png"));
   r.verdict = verdict_of(r.checks);
