@@ -28,6 +28,7 @@
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
 
+#include "json.hpp"
 #include "run_result.hpp"
 #include "simulation.hpp"
 #include "study.hpp"
@@ -38,9 +39,6 @@ using namespace pedroute;
 using namespace pedroute::python;
 
 namespace {
-
-py::object json_loads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
-std::string json_dumps(const py::object& o) { return py::module_::import("json").attr("dumps")(o).cast<std::string>(); }
 
 py::array_t<double> ring_array(const Ring& ring) {
   py::array_t<double> a({static_cast<py::ssize_t>(ring.size()), py::ssize_t{2}});

@@ -14,6 +14,7 @@
 #include "common/csv.hpp"
 #include "common/files.hpp"
 #include "interruptible.hpp"
+#include "json.hpp"
 #include "output_dir.hpp"
 #include "study/study.hpp"
 
@@ -22,8 +23,6 @@ namespace {
 
 namespace py = pybind11;
 namespace fs = std::filesystem;
-
-py::object json_file(const fs::path& path) { return py::module_::import("json").attr("loads")(read_file(path)); }
 
 bool is_integer(const std::string& text) {
   std::size_t used = 0;
@@ -73,7 +72,7 @@ py::dict runs_by_column(const fs::path& path) {
 StudyConfig study_config(const py::object& config) {
   if (config.is_none()) return StudyConfig{};
   if (py::isinstance<py::dict>(config))
-    return parse_study_config(py::module_::import("json").attr("dumps")(config).cast<std::string>(), "<dict>");
+    return parse_study_config(json_dumps(config), "<dict>");
   return load_study_config(py::str(config).cast<std::string>());
 }
 

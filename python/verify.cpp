@@ -1,13 +1,11 @@
 #include "verify.hpp"
 
-#include <algorithm>
 #include <atomic>
-#include <filesystem>
 #include <string>
-#include <thread>
 
-#include "common/files.hpp"
+#include "common/threads.hpp"
 #include "interruptible.hpp"
+#include "json.hpp"
 #include "output_dir.hpp"
 #include "scenario/scenario.hpp"
 #include "verify/runner.hpp"
@@ -20,9 +18,9 @@ py::dict verify(const py::object& out, bool quick, const py::object& model, int 
   if (threads < 0) throw py::value_error("verify: threads must be >= 0 (0: all cores)");
   verify::VerifyOptions options;
   options.quick = quick;
-  options.threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.threads = thread_count(threads);
   if (py::isinstance<py::dict>(model)) {  // parsed before anything runs or is written
-    options.model = parse_model_section(py::module_::import("json").attr("dumps")(model).cast<std::string>(), "<dict>");
+    options.model = parse_model_section(json_dumps(model), "<dict>");
     options.model_file = "<dict>";
   } else if (!model.is_none()) {
     const std::string path = py::str(model).cast<std::string>();
@@ -38,7 +36,7 @@ py::dict verify(const py::object& out, bool quick, const py::object& model, int 
     summary = verify::run_verification(o);
   });
   py::dict result;
-  result["results"] = py::module_::import("json").attr("loads")(read_file(dir.path() / "results.json"));
+  result["results"] = json_file(dir.path() / "results.json");
   result["passed"] = summary.passed;
   result["failed"] = summary.failed;
   result["not_applicable"] = summary.not_applicable;

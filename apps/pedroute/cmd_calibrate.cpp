@@ -3,11 +3,11 @@
 #include <filesystem>
 #include <optional>
 #include <sstream>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "common/threads.hpp"
 #include "rank_output.hpp"
 #include "common/files.hpp"
 #include "common/progress.hpp"
@@ -43,7 +43,7 @@ void add_calibrate_command(CLI::App& app) {
     std::optional<ModelSettings> model;
     if (!args->model.empty()) model = load_model_section(args->model);  // before any output: a bad file writes nothing
     const ModelSettings* with_model = model ? &*model : nullptr;
-    const int threads = args->threads > 0 ? args->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int threads = thread_count(args->threads);
     const CalibrationTarget target;
     Progress progress("calibration", static_cast<long>(args->ws.size() * args->wd.size()));
     const auto points = calibrate(args->ws, args->wd, args->runs, args->seed, threads, target,

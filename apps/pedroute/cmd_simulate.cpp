@@ -2,11 +2,11 @@
 // One run: trajectories (SQLite, JuPedSim v2 layout, and CSV), per-pedestrian records, summary.json,
 // counting-line series, density maps (CSV + PNG) at the scenario's or the given times.
 #include <filesystem>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "common/threads.hpp"
 #include "common/files.hpp"
 #include "outputs/run_results.hpp"
 #include "scenario/scenario.hpp"
@@ -45,7 +45,7 @@ void add_simulate_command(CLI::App& app) {
     create_output_directory(out);
     RunOptions options;
     options.seed = args->seed;
-    options.threads = args->threads > 0 ? args->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    options.threads = thread_count(args->threads);
     options.dynamic_potential = args->dynamic;
     options.density_times_s = args->density_times.empty() ? s.output.density_times_s : args->density_times;
     std::unique_ptr<TrajectoryWriter> writer;

@@ -3,11 +3,11 @@
 // figures, results.json, report.md and report.html in DIR. Exit status 0 when every applicable test
 // passes, 1 when any fails, 2 for bad arguments.
 #include <stdexcept>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "common/threads.hpp"
 #include "scenario/scenario.hpp"
 #include "verify/runner.hpp"
 
@@ -32,7 +32,7 @@ void add_verify_command(CLI::App& app) {
   cmd->callback([args] {
     verify::VerifyOptions options;
     options.quick = args->quick;
-    options.threads = args->threads > 0 ? args->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    options.threads = thread_count(args->threads);
     options.out = args->out;
     if (!args->model.empty()) {  // read before anything is written: a bad file leaves no output
       options.model = load_model_section(args->model);

@@ -8,7 +8,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
-#include <thread>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -24,6 +23,7 @@
 #include "common/files.hpp"
 #include "common/hash.hpp"
 #include "common/progress.hpp"
+#include "common/threads.hpp"
 #include "distributed/ranks.hpp"
 #include "outputs/run_results.hpp"
 #include "render/figures.hpp"
@@ -237,7 +237,7 @@ std::string start_description(const std::string& start) {
 }  // namespace
 
 void run_study(const Scenario& scenario, const StudyConfig& config, const StudyOptions& options) {
-  const int threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+  const int threads = thread_count(options.threads);
   const fs::path out = options.out;
   fs::path partial = out;
   partial += ".partial";
