@@ -14,8 +14,8 @@ so it no longer checks the result.
                      [--around k=v,...] [--sigma S]
                      [--samples N] [--seed S] [--out F.csv]
       (1+1) evolution strategy from the reference set (or --around) on the sum of squared violations;
-      --verify adds every failed check of `pedroute verify [--quick] --model` (but rimea-16 at 0.5 and
-      0.7 P/m, where the ring follows its slowest walker whatever the parameters)
+      --verify adds every failed check of `pedroute verify [--quick] --model` (but rimea-16's bins below
+      0.8 P/m, where the ring follows its slowest walkers whatever the parameters)
   bench/joint_fit.py [BUILD_DIR] --confirm k=v,... [--confirm-seeds 10]
       every band for one set with more seeds, as a table
   bench/joint_fit.py [BUILD_DIR] [--samples N]
@@ -192,7 +192,9 @@ def verify_violations(build, p, full=False):
         for c in t["checks"]:
             if c["pass"]:
                 continue
-            if t["id"] == "rimea-16" and c["what"].startswith(("steady speed at 0.5", "steady speed at 0.7")):
+            # rimea-16 below 0.8 P/m: the file follows its slowest walkers whatever the parameters.
+            if t["id"] == "rimea-16" and c["what"].startswith("median speed, line density 0.") and \
+                    float(c["what"].split()[-2].split("-")[1]) <= 0.8:
                 continue
             v = c["value"]
             lo = -math.inf if c["lo"] is None else c["lo"]

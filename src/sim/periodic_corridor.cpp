@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "model/pedestrian_type.hpp"
@@ -9,6 +10,35 @@
 #include "model/social_force.hpp"
 
 namespace pedroute {
+
+namespace {
+
+// history: the unwrapped x of n walkers, one row per step. At every `every_s`, for each walker whose speed
+// window lies inside the history: its 1-D Voronoi line density among the file's order along the ring (the
+// neighbours in front and behind, across the seam) and its mean speed over LineSample::window_s.
+std::vector<LineSample> line_samples(const std::vector<double>& history, int n, double L, double dt, double every_s) {
+  const long rows = static_cast<long>(history.size()) / n;
+  const long half = std::max(1L, std::lround(0.5 * LineSample::window_s / dt));
+  const long every = std::max(1L, std::lround(every_s / dt));
+  std::vector<LineSample> out;
+  std::vector<std::pair<double, int>> order(static_cast<std::size_t>(n));
+  for (long row = half; row + half < rows; row += every) {
+    const double* x = &history[static_cast<std::size_t>(row * n)];
+    for (int k = 0; k < n; ++k) order[k] = {std::fmod(std::fmod(x[k], L) + L, L), k};
+    std::sort(order.begin(), order.end());
+    for (int i = 0; i < n; ++i) {
+      const double behind = order[(i + n - 1) % n].first - (i == 0 ? L : 0.0);
+      const double front = order[(i + 1) % n].first + (i == n - 1 ? L : 0.0);
+      const int k = order[i].second;
+      const double speed = (history[static_cast<std::size_t>((row + half) * n + k)] -
+                            history[static_cast<std::size_t>((row - half) * n + k)]) / (2.0 * half * dt);
+      out.push_back({2.0 / (front - behind), speed});
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 FdPoint periodic_fd(double rho, std::uint64_t seed, const SocialForceParams& params, const PeriodicCorridor& c) {
   const double L = c.length_m, W = c.width_m;
@@ -50,6 +80,10 @@ FdPoint periodic_fd(double rho, std::uint64_t seed, const SocialForceParams& par
   std::vector<double> gv0, grad;
   double speed_sum = 0.0, offset_sum = 0.0;
   long samples = 0;
+  // Unwrapped x of every walker at every step of the averaging window (for the line samples' speeds).
+  const bool line = c.sample_every_s > 0.0;
+  std::vector<double> unwrapped, history;
+  for (const Vec2& p : pos) unwrapped.push_back(p.x);
   const long steps = std::lround((c.warmup_s + c.measure_s) / c.dt_s), warm = std::lround(c.warmup_s / c.dt_s);
   for (long step = 0; step < steps; ++step) {
     gid = id, gtype = type, gpos = pos, gvel = vel, gdes = des, gv0 = v0, grad = radius;
@@ -63,15 +97,19 @@ FdPoint periodic_fd(double rho, std::uint64_t seed, const SocialForceParams& par
     npos.resize(gpos.size()), nvel.resize(gpos.size());
     model.step({gid, gpos, gvel, gdes, gv0, grad, gtype}, step, {npos, nvel});
     for (int k = 0; k < n; ++k) {
+      unwrapped[k] += npos[k].x - pos[k].x;
       pos[k] = {std::fmod(npos[k].x + L, L), npos[k].y};
       vel[k] = nvel[k];
     }
     if (step < warm) continue;
+    if (line) history.insert(history.end(), unwrapped.begin(), unwrapped.end());
     for (int k = 0; k < n; ++k) speed_sum += vel[k].x, offset_sum += std::abs(pos[k].y - 0.5 * W);
     samples += n;
   }
-  return {n / (L * W), speed_sum / static_cast<double>(samples), offset_sum / static_cast<double>(samples),
-          n > 0 ? *std::min_element(v0.begin(), v0.end()) : NAN};
+  FdPoint result{n / (L * W), speed_sum / static_cast<double>(samples), offset_sum / static_cast<double>(samples),
+                 n > 0 ? *std::min_element(v0.begin(), v0.end()) : NAN, {}};
+  if (line && n >= 2) result.line_samples = line_samples(history, n, L, c.dt_s, c.sample_every_s);
+  return result;
 }
 
 }  // namespace pedroute

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "model/parameters.hpp"
 
@@ -22,6 +23,18 @@ struct PeriodicCorridor {
   double measure_s = 40.0;  // averaging window
   double v0_mean = 1.34, v0_sd = 0.26;  // Weidmann (1993) free speeds, normal, clipped to [0.3, 2.5]
   double radius_min = 0.20, radius_max = 0.25;
+  // One file only (a ring): every sample_every_s of the averaging window, each walker's line density and
+  // speed, measured as single-file experiments are (see LineSample). 0 = none.
+  double sample_every_s = 0.0;
+};
+
+// One walker at one instant of a single file, as the Jülich single-file collection measures it: the 1-D
+// Voronoi line density 2 / (x_front - x_behind), the walker's cell reaching halfway to each neighbour, and
+// the speed along the corridor over a window of LineSample::window_s centred on the instant.
+struct LineSample {
+  static constexpr double window_s = 0.6;  // ±5 frames at 16 fps, as PedPy's individual speed (≈ 0.625 s)
+  double line_density;                     // P/m
+  double speed;                            // m/s
 };
 
 struct FdPoint {
@@ -29,6 +42,7 @@ struct FdPoint {
   double speed;          // mean velocity along the corridor over agents and time [m/s]
   double axis_offset_m;  // mean distance of the centres from the corridor's axis (one file: ≈ 0)
   double slowest_v0;     // the smallest free speed drawn (it leads a file that cannot pass) [m/s]
+  std::vector<LineSample> line_samples;  // when PeriodicCorridor::sample_every_s > 0 (one file)
 };
 
 // ρ·L·W pedestrians start on a jittered hexagonal lattice (rows along the corridor), walk for

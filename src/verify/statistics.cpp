@@ -41,4 +41,13 @@ double mean(const std::vector<double>& values) {
   return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
 }
 
+double percentile(std::vector<double> values, double q) {
+  if (values.empty()) return NAN;
+  std::sort(values.begin(), values.end());
+  const double k = static_cast<double>(values.size() - 1) * q / 100.0;
+  const auto lo = static_cast<std::size_t>(std::floor(k));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (values[hi] - values[lo]) * (k - static_cast<double>(lo));
+}
+
 }  // namespace pedroute::verify

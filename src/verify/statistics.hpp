@@ -27,6 +27,10 @@ double overall_flow(const std::vector<double>& sorted_times);
 
 double mean(const std::vector<double>& values);
 
+// The q-th percentile (0 ≤ q ≤ 100), linear between the closest ranks (numpy's default, as the scripts
+// that derive the experiments' bands use); NaN for no values.
+double percentile(std::vector<double> values, double q);
+
 // How many of the run's pedestrians arrived.
 int arrived_count(const RunResult& run);
 

@@ -110,6 +110,20 @@ TEST(VerifyStatistics, KsCriticalValuesMatchTables) {
   EXPECT_NEAR(ks_critical_value(500, 0.01), 1.628 / std::sqrt(500.0), 5e-4);
 }
 
+// Percentiles as numpy's default (linear between closest ranks), the rule scripts/rimea16_band and
+// scripts/corridor_fd_band derived the bands with: numpy.percentile([4, 1, 3, 2], q) gives 1.3 at 10,
+// 2.5 at 50 and 3.7 at 90.
+TEST(VerifyStatistics, PercentilesInterpolateBetweenClosestRanks) {
+  const std::vector<double> v{4.0, 1.0, 3.0, 2.0};  // unsorted on purpose
+  EXPECT_NEAR(percentile(v, 10), 1.3, 1e-12);
+  EXPECT_NEAR(percentile(v, 50), 2.5, 1e-12);
+  EXPECT_NEAR(percentile(v, 90), 3.7, 1e-12);
+  EXPECT_EQ(percentile(v, 0), 1.0);
+  EXPECT_EQ(percentile(v, 100), 4.0);
+  EXPECT_EQ(percentile({7.0}, 90), 7.0);
+  EXPECT_TRUE(std::isnan(percentile({}, 50)));
+}
+
 TEST(VerifyStatistics, WeidmannEndPoints) {
   EXPECT_NEAR(weidmann_speed(5.4), 0.0, 1e-12);      // jam density
   EXPECT_NEAR(weidmann_speed(1e-3), 1.34, 1e-9);     // free speed

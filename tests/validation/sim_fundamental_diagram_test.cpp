@@ -97,6 +97,35 @@ TEST(SimFundamentalDiagram, OneFileNeedsANarrowRing) {
   EXPECT_GT(w.speed, n.speed + 0.05);
 }
 
+// rimea-16's samples, measured as the single-file experiments are: each walker's 1-D Voronoi cell reaches
+// halfway to the walkers in front and behind, so at every instant the cells tile the ring and the mean of
+// 1/ρ_i over a sample instant is L/N exactly; the windowed speeds average to the ring's mean speed.
+TEST(SimFundamentalDiagram, LineSamplesTileTheRing) {
+  PeriodicCorridor c;
+  c.length_m = 30.0, c.width_m = 0.55;
+  c.v0_mean = 1.16, c.v0_sd = 0.2;
+  c.warmup_s = 30.0, c.measure_s = 30.0;
+  c.sample_every_s = 0.5;
+  const int n = 36;  // 1.2 P/m
+  const FdPoint f = periodic_fd(n / (c.length_m * c.width_m), 3, SocialForceParams{}, c);
+  ASSERT_EQ(f.line_samples.size() % n, 0u);
+  ASSERT_GE(f.line_samples.size(), 50u * n);  // about 59 instants of 36 walkers
+  double cells = 0.0, speed = 0.0;
+  for (std::size_t i = 0; i < f.line_samples.size(); ++i) {
+    ASSERT_GT(f.line_samples[i].line_density, 0.0);
+    cells += 1.0 / f.line_samples[i].line_density;
+    speed += f.line_samples[i].speed;
+    if ((i + 1) % n == 0) {
+      EXPECT_NEAR(cells, c.length_m, 1e-9) << "instant " << i / n;
+      cells = 0.0;
+    }
+  }
+  EXPECT_NEAR(speed / static_cast<double>(f.line_samples.size()), f.speed, 0.02);
+  // No samples unless asked for.
+  c.sample_every_s = 0.0;
+  EXPECT_TRUE(periodic_fd(n / (c.length_m * c.width_m), 3, SocialForceParams{}, c).line_samples.empty());
+}
+
 // Single file against the model's own stationary relation (the 1-D analysis of Kretz, Lohmiller &
 // Sukennik 2018 and Kretz 2015, here worked out for the reference parameter set; docs/simulation.md,
 // "Open problems"): everyone at v0 = 1.34 m/s, R = 0.225 m, spacing d, no noise. In the steady state

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -101,9 +102,13 @@ TEST(VerifyCli, QuickRunReportsEveryTestConsistently) {
       for (const json& c : t["checks"]) judged += c["what"].get<std::string>().starts_with("speed at ") ? 1 : 0;
       EXPECT_EQ(judged, 4);
     }
-    // rimea-16 judges each of its quick line densities (0.5, 1.1, 1.5, 1.9 P/m) in the band's bin.
+    // rimea-16 judges the band's bins by the walkers' own line densities; those spread round each ring's
+    // N/L, so the bins of the quick rings (0.5, 1.1, 1.5, 1.9 P/m) are judged, and 0.4-2.0 P/m between them.
     if (id == "rimea-16") {
-      EXPECT_EQ(t["checks"].size(), 4u);
+      std::set<std::string> judged;
+      for (const json& c : t["checks"]) judged.insert(c["what"].get<std::string>());
+      for (const char* bin : {"0.4-0.6", "0.6-0.8", "0.8-1.0", "1.0-1.2", "1.2-1.4", "1.4-1.6", "1.6-1.8", "1.8-2.0"})
+        EXPECT_TRUE(judged.contains(fmt::format("median speed, line density {} P/m", bin))) << bin;
     }
     EXPECT_FALSE(t["figures"].empty()) << id;
     // Every test writes the scenarios it ran, except rimea-16's ring: the model alone in a periodic
