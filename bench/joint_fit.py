@@ -162,16 +162,12 @@ def evaluate(build, p, always_doors=False, bound=math.inf, with_single_file=Fals
     return row
 
 
-MODEL_TYPES = ("F<30", "F30-50", "F>50", "M<30", "M30-50", "M>50", "weidmann")  # the built-ins
-
-
 def model_file(p, path):
-    """p as a `pedroute verify --model` file: the parameters, and the radii on every built-in type."""
+    """p as a `pedroute verify --model` file: the parameters, and the model's radius (every type's body)."""
     keys = {"tau": "tau_s", "a_iso": "a_iso", "b_iso": "b_iso", "lambda": "lambda", "a_mean": "a_mean",
             "b_mean": "b_mean", "vd": "vd_s"}
     radius = {"min": round(p["r_mid"] - 0.025, 6), "max": round(p["r_mid"] + 0.025, 6)}
-    model = {"model": {"parameters": {keys[k]: round(p[k], 6) for k in keys},
-                       "types": [{"name": t, "radius": radius} for t in MODEL_TYPES]}}
+    model = {"model": {"parameters": {keys[k]: round(p[k], 6) for k in keys}, "radius": radius}}
     with open(path, "w") as fh:
         json.dump(model, fh, indent=2)
 

@@ -192,9 +192,17 @@ SpeedDistribution parse_speed(const Parser& P, const json& j, const std::string&
   return s;
 }
 
+// {"min", "max"}: a body radius drawn uniformly in [min, max] [m].
+void parse_radius(const Parser& P, const json& j, const std::string& ptr, PedestrianType& t) {
+  P.object(j, ptr, {"min", "max"}, {"min", "max"});
+  t.radius_min = P.number(j["min"], join(ptr, "min"), {0.0, 1.0, true, false});
+  t.radius_max = P.number(j["max"], join(ptr, "max"), {0.0, 1.0, true, false});
+  if (t.radius_max < t.radius_min) P.fail(join(ptr, "max"), fmt::format("max {} is below min {}", t.radius_max, t.radius_min));
+}
+
 ModelSettings parse_model(const Parser& P, const json& j, const std::string& ptr) {
   ModelSettings m;
-  P.object(j, ptr, {"time_step_s", "max_time_s", "preset", "parameters", "types"});
+  P.object(j, ptr, {"time_step_s", "max_time_s", "preset", "parameters", "radius", "types"});
   P.opt(j, ptr, "time_step_s", m.time_step_s, {0.0, 1.0, true, false});
   P.opt(j, ptr, "max_time_s", m.max_time_s, kPositive);
   if (m.max_time_s < m.time_step_s)
@@ -207,6 +215,12 @@ ModelSettings parse_model(const Parser& P, const json& j, const std::string& ptr
   if (j.contains("parameters")) parse_parameters(P, j["parameters"], join(ptr, "parameters"), m.params);
 
   m.types = builtin_pedestrian_types(m.params);
+  // The model's body radius: every built-in type's, and where a type of `types` sets none, its too.
+  PedestrianType body = m.types.front();
+  if (j.contains("radius")) {
+    parse_radius(P, j["radius"], join(ptr, "radius"), body);
+    for (PedestrianType& t : m.types) t.radius_min = body.radius_min, t.radius_max = body.radius_max;
+  }
   const std::size_t builtin_count = m.types.size();
   if (j.contains("types")) {
     const std::string tp = join(ptr, "types");
@@ -224,18 +238,12 @@ ModelSettings parse_model(const Parser& P, const json& j, const std::string& ptr
       PedestrianType t;
       t.name = name;
       t.params = m.params;
+      t.radius_min = body.radius_min, t.radius_max = body.radius_max;
       if (builtin != m.types.begin() + static_cast<std::ptrdiff_t>(builtin_count)) t = *builtin;
       else if (!tj.contains("speed"))
         P.fail(ip, fmt::format("missing required key 'speed' (type '{}' is not a built-in type)", name));
       if (tj.contains("speed")) t.speed = parse_speed(P, tj["speed"], join(ip, "speed"));
-      if (tj.contains("radius")) {
-        const std::string rp = join(ip, "radius");
-        P.object(tj["radius"], rp, {"min", "max"}, {"min", "max"});
-        t.radius_min = P.number(tj["radius"]["min"], join(rp, "min"), {0.0, 1.0, true, false});
-        t.radius_max = P.number(tj["radius"]["max"], join(rp, "max"), {0.0, 1.0, true, false});
-        if (t.radius_max < t.radius_min)
-          P.fail(join(rp, "max"), fmt::format("max {} is below min {}", t.radius_max, t.radius_min));
-      }
+      if (tj.contains("radius")) parse_radius(P, tj["radius"], join(ip, "radius"), t);
       if (tj.contains("parameters")) parse_parameters(P, tj["parameters"], join(ip, "parameters"), t.params);
       if (builtin != m.types.begin() + static_cast<std::ptrdiff_t>(builtin_count)) *builtin = t;
       else m.types.push_back(t);

@@ -272,6 +272,39 @@ TEST(Scenario, PresetParametersAndTypes) {
   EXPECT_EQ(c->params.tau_s, 0.5);
 }
 
+// model.radius: the body of every built-in type and of a new type that names none; a type's own radius wins.
+TEST(Scenario, ModelRadiusIsEveryTypesBodyUnlessATypeSetsItsOwn) {
+  json j = base();
+  j["model"] = json::parse(R"({
+    "radius": {"min": 0.175, "max": 0.225},
+    "types": [
+      {"name": "M30-50", "radius": {"min": 0.22, "max": 0.24}},
+      {"name": "child", "speed": {"distribution": "uniform", "min": 0.6, "max": 1.1}}
+    ]})");
+  const Scenario s = parse_scenario(j.dump(), kFile);
+  for (const PedestrianType& t : s.model.types) {
+    const bool own = t.name == "M30-50";
+    EXPECT_EQ(t.radius_min, own ? 0.22 : 0.175) << t.name;
+    EXPECT_EQ(t.radius_max, own ? 0.24 : 0.225) << t.name;
+  }
+  ASSERT_NE(s.find_type("weidmann"), nullptr);
+  // Written out per type, it reads back to the same bodies.
+  const Scenario r = parse_scenario(scenario_to_json(s), kFile);
+  for (const PedestrianType& t : s.model.types) {
+    const PedestrianType* u = r.find_type(t.name);
+    ASSERT_NE(u, nullptr) << t.name;
+    EXPECT_EQ(u->radius_min, t.radius_min) << t.name;
+    EXPECT_EQ(u->radius_max, t.radius_max) << t.name;
+  }
+  // Without it, the built-in bodies (ASSUMPTION: 0.20-0.25 m).
+  EXPECT_EQ(parse_scenario(base().dump(), kFile).find_type("weidmann")->radius_min, 0.20);
+  json bad = base();
+  bad["model"] = json::parse(R"({"radius": {"min": 0.25, "max": 0.2}})");
+  EXPECT_NE(rejected(bad, "/model/radius/max").find("below min"), std::string::npos);
+  bad["model"] = json::parse(R"({"radius": {"min": 0.2}})");
+  rejected(bad, "/model/radius");
+}
+
 // Everything the format can say, so that the round-trip covers every writer branch.
 json full() {
   json j = base();
