@@ -39,4 +39,6 @@ std::span<const SingleFileBin> single_file_band() {
   return kBand;
 }
 
+double single_file_within_run_free_speed_sd() { return 0.161; }
+
 }  // namespace pedroute::verify

@@ -14,4 +14,10 @@ struct SingleFileBin {
 // collection; a unit test checks that the two agree).
 std::span<const SingleFileBin> single_file_band();
 
+// The spread of free speeds within one run of those experiments [m/s]: the sd of the speeds in the
+// free-walking bin (0.2-0.4 P/m) within each run, pooled over the runs (docs/data/rimea16-free-runs.csv,
+// scripts/rimea16_band --free-runs; a unit test checks the two agree). It holds each walker's own
+// fluctuation too, so it bounds the spread between persons from above.
+double single_file_within_run_free_speed_sd();
+
 }  // namespace pedroute::verify

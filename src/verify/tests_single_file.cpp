@@ -52,11 +52,11 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
   ring.measure_s = 60.0;
   // The experiments' walkers, not Weidmann's population: the test compares the model's interaction with
   // these experiments, so the free speeds are theirs, read off the band's free-walking bin (0.2-0.4 P/m,
-  // spacing over 2.5 m): mean = its median, sd = (v90 - v10) / 2.563 (normal; it includes each walker's own
-  // fluctuation, so it is an upper bound). Weidmann's 1.34 +- 0.26 m/s is 16 % faster and twice as wide.
-  const SingleFileBin& free = *bin_of(0.3);
-  ring.v0_mean = free.v50;
-  ring.v0_sd = (free.v90 - free.v10) / (2.0 * 1.2816);
+  // spacing over 2.5 m): mean = its median; sd = the spread within one run, since a ring is one run (the
+  // pooled points add the spread between the runs' means). That sd includes each walker's own
+  // fluctuation, so it is an upper bound. Weidmann's 1.34 +- 0.26 m/s is 16 % faster and wider.
+  ring.v0_mean = bin_of(0.3)->v50;
+  ring.v0_sd = single_file_within_run_free_speed_sd();
   r.layout = fmt::format("A ring of one file: a periodic corridor {:g} m long and {:g} m wide (the narrowest the bodies, "
                          "R {:.2f}-{:.2f} m, can be placed in), the experiments' free speeds {:.2f} +- {:.2f} m/s (their 0.2-0.4 P/m bin), "
                          "the model's parameters; rings at line densities N/L = {} P/m, {} seed(s) each, {:g}-{:g} s after a lattice "
@@ -116,13 +116,23 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
   }
   // Why not the experiments' 0.8 m: there the file does not stay one (diagnostic, not judged).
   PeriodicCorridor wide = ring;
-  wide.width_m = 0.8;
+  wide.width_m = 0.8, wide.sample_every_s = 0.0;
   const FdPoint w = periodic_fd(1.5 / wide.width_m, 1, params, wide);
   r.notes.push_back(fmt::format("diagnostic, the experiments' 0.8 m width at 1.5 P/m: {:.3f} m/s, centres {:.3f} m "
                                 "from the axis on average (one file would be about 0)",
                                 w.speed, w.axis_offset_m));
+  // The low end hangs on the spread of free speeds within a ring, which the data bound only from above:
+  // everyone at the median free speed (diagnostic, not judged).
+  PeriodicCorridor uniform = ring;
+  uniform.v0_sd = 0.0, uniform.sample_every_s = 0.0;
+  for (double rho : {0.5, 0.7}) {
+    const FdPoint at = periodic_fd(rho / uniform.width_m, 1, params, uniform);
+    r.notes.push_back(fmt::format("diagnostic, everyone at {:.2f} m/s (no spread) at {:.1f} P/m: {:.3f} m/s (seed 1)",
+                                  uniform.v0_mean, rho, at.speed));
+  }
   // The population the suite used before (Weidmann's), at one density of each regime (diagnostic, not judged).
   PeriodicCorridor weidmann = ring;
+  weidmann.sample_every_s = 0.0;
   weidmann.v0_mean = PeriodicCorridor{}.v0_mean, weidmann.v0_sd = PeriodicCorridor{}.v0_sd;
   for (double rho : {0.5, 1.5}) {
     const FdPoint at = periodic_fd(rho / weidmann.width_m, 1, params, weidmann);

@@ -56,6 +56,35 @@ TEST(VerifySingleFile, BandIsTheDataFileAndOrdered) {
   }
 }
 
+// The ring's spread of free speeds is docs/data/rimea16-free-runs.csv's: the per-run sds pooled, weighted by
+// points. It lies below the pooled sd of all runs' points (which adds the spread of the runs' means).
+TEST(VerifySingleFile, WithinRunSpreadIsTheDataFiles) {
+  std::ifstream in(std::string(PEDROUTE_SOURCE_DIR) + "/docs/data/rimea16-free-runs.csv");
+  double points = 0.0, sum = 0.0, sum_sq_within = 0.0, sum_sq_means = 0.0;
+  int runs = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line.starts_with("run,")) continue;
+    std::stringstream cells(line);
+    std::string name, n, mean, sd;
+    std::getline(cells, name, ','), std::getline(cells, n, ','), std::getline(cells, mean, ','), std::getline(cells, sd, ',');
+    const double w = std::stod(n), m = std::stod(mean), s = std::stod(sd);
+    EXPECT_GE(w, 50.0) << name;
+    points += w, sum += w * m, sum_sq_within += w * s * s, sum_sq_means += w * m * m;
+    ++runs;
+  }
+  ASSERT_GE(runs, 10);
+  const double within = std::sqrt(sum_sq_within / points);
+  EXPECT_NEAR(single_file_within_run_free_speed_sd(), within, 5e-4);
+  // Pooled variance = within-run variance + the variance of the runs' means (weighted by points).
+  const double grand = sum / points;
+  const double pooled = std::sqrt(within * within + sum_sq_means / points - grand * grand);
+  EXPECT_LT(within, pooled);
+  // The band's free bin is those same points: its (v90 - v10) / 2.563 is a normal's reading of the pooled sd.
+  const SingleFileBin& free = single_file_band()[1];
+  ASSERT_EQ(free.rho_min, 0.2);
+  EXPECT_NEAR((free.v90 - free.v10) / 2.563, pooled, 0.02);
+}
+
 TEST(VerifyCorridorBand, BandIsTheDataFileOnTheAreasDensities) {
   // The compiled band is docs/data/uo-corridor-band.csv, row for row (scripts/corridor_fd_band
   // writes it); its densities are the classic density N / 3.6 m² of N = 1, 2, … people.
