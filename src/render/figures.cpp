@@ -279,6 +279,7 @@ void draw_plot(cairo_t* cr, double ox, const std::vector<Series>& series, const 
   double x_lo, x_hi, y_lo, y_hi;
   data_range(series, false, x_lo, x_hi);
   data_range(series, true, y_lo, y_hi);
+  if (!std::isnan(options.x_include)) x_lo = std::min(x_lo, options.x_include), x_hi = std::max(x_hi, options.x_include);
   if (options.y_from_zero) {
     y_lo = std::min(y_lo, 0.0);
     y_hi = std::max(y_hi, 0.0);

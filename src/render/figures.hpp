@@ -1,6 +1,8 @@
 // Ready-made figures built on Canvas: the distance-field picture, density maps and x–y plots.
 #pragma once
 
+#include <cmath>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -34,6 +36,7 @@ struct PlotOptions {
   std::string title, x_label, y_label;
   int width_px = 900, height_px = 560;
   bool y_from_zero = false;
+  double x_include = NAN;  // widen the x axis to include this value (NaN: the data's range alone)
 };
 
 // Line plot with axes, ticks, grid and legend (the seed's Figs. 7 and 8).

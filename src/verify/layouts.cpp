@@ -120,6 +120,21 @@ Scenario room_with_door(double depth, double width, double door, int count, std:
   return s;
 }
 
+Scenario wide_bottleneck(int count, double start_density, std::vector<TypeShare> mix, const std::string& name) {
+  Scenario s = base(name, "Juelich wide bottleneck 2009_AO_300: a 3 m gap, 1.06 m long, in a hall 6.25 m wide; "
+                          "counting line 'bottleneck' across the gap.");
+  const double x0 = -2.25, x1 = 4.0, face = 0.53, top = 6.25;
+  const double front = -face - 0.2, depth = count / (start_density * (x1 - x0));
+  s.geometry.walkable = {rect(x0, front - depth - 0.3, x1, top)};
+  s.geometry.obstacles = {rect(x0, -face, -0.6, face), rect(2.4, -face, x1, face)};
+  s.geometry.areas = {area("waiting", AreaKind::Origin, rect(x0, front - depth, x1, front)),
+                      area("out", AreaKind::Destination, rect(x0, top - 1.25, x1, top))};
+  // Drawn towards -x, so that walking +y crosses it forwards (the walkable side is on its right).
+  s.geometry.lines = {line("bottleneck", {2.4, 0.0}, {-0.6, 0.0})};
+  s.demand = {group("crowd", "waiting", "out", count, std::move(mix))};
+  return s;
+}
+
 Scenario four_exit_room(int count, bool close_north, const std::string& name) {
   Scenario s = base(name, close_north ? "Room 30 m x 20 m, exits of the north wall closed: two 1 m exits (south wall) open."
                                       : "Room 30 m x 20 m with four 1 m exits, two in each long wall.");

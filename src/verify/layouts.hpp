@@ -39,6 +39,13 @@ Scenario left_corner(double arm_width, double outer, int count, const std::strin
 Scenario room_with_door(double depth, double width, double door_width, int count, std::vector<TypeShare> mix,
                         const std::string& name);
 
+// The Jülich wide bottleneck 2009_AO_300 (verify/bottleneck_experiment.hpp), walls as its geo.xml: a hall
+// 6.25 m wide (x -2.25..4), a gap x -0.6..2.4 (3 m) between walls at y -0.53..0.53, the hall 5.72 m on
+// beyond it (destination: its last 1.25 m). In front, the hall is extended upstream to hold `count` at
+// `start_density` P/m² (the experiment's in view at the start; the rest walked into view later).
+// Counting line "bottleneck" across the gap at y = 0.
+Scenario wide_bottleneck(int count, double start_density, std::vector<TypeShare> mix, const std::string& name);
+
 // RiMEA 9 / IMO 9: room 30 m × 20 m in 0.3 m walls, two 1 m exits in each long wall; with
 // `close_north` the two exits in the north wall are walled up. Destination: a ring outside the room.
 Scenario four_exit_room(int count, bool close_north, const std::string& name);

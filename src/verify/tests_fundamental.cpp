@@ -5,6 +5,7 @@
 
 #include "render/figures.hpp"
 #include "sim/placement_error.hpp"
+#include "verify/area_meter.hpp"
 #include "verify/corridor_band.hpp"
 #include "verify/figures.hpp"
 #include "verify/layouts.hpp"
@@ -13,25 +14,6 @@
 
 namespace pedroute::verify {
 
-namespace {
-
-// Sums speed along x and count in x ∈ [20, 30) over t ∈ [5, 15] s.
-class SectionMeter final : public FrameSink {
- public:
-  bool wants(long) const override { return true; }
-  void write(const AgentsView& a) override {
-    if (a.time_s < 5.0 || a.time_s > 15.0) return;
-    ++samples;
-    for (std::size_t k = 0; k < a.size(); ++k)
-      if (a.position[k].x >= 20.0 && a.position[k].x < 30.0) speed_sum += a.velocity[k].x, count_sum += 1.0;
-  }
-  double density() const { return samples > 0 ? count_sum / samples / 40.0 : NAN; }
-  double speed() const { return count_sum > 0 ? speed_sum / count_sum : NAN; }
-  double speed_sum = 0.0, count_sum = 0.0;
-  long samples = 0;
-};
-
-}  // namespace
 
 TestResult rimea_4_fundamental_diagram(const TestContext& ctx) {
   TestResult r;
@@ -60,7 +42,8 @@ TestResult rimea_4_fundamental_diagram(const TestContext& ctx) {
     try {
       const World world = ctx.scenario(name, density_corridor(rho, name), r.scenarios);
       for (int seed = 1; seed <= seeds; ++seed) {
-        SectionMeter meter;
+        // Density and speed along x in x ∈ [20, 30) m (the whole 4 m width) over t ∈ [5, 15] s.
+        AreaMeter meter({{20.0, -1e9}, {30.0, 1e9}}, 40.0, 5.0, 15.0, {1.0, 0.0});
         ctx.run(world, static_cast<std::uint64_t>(seed), &meter);
         d += meter.density() / seeds;
         v += meter.speed() / seeds;

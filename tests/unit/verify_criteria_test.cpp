@@ -3,6 +3,7 @@
 // relation at its end points, flows of evenly spaced crossings, interval checks and verdicts, and
 // the wall-crossing recorder on a hand-made step through a wall, and the single-file and corridor
 // bands against the data files they are copied from.
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "verify/bottleneck_experiment.hpp"
 #include "verify/corridor_band.hpp"
 #include "verify/recorder.hpp"
 #include "verify/single_file_band.hpp"
@@ -25,7 +27,7 @@ std::vector<std::vector<double>> data_rows(const std::string& name) {
   std::ifstream in(std::string(PEDROUTE_SOURCE_DIR) + "/docs/data/" + name);
   std::vector<std::vector<double>> rows;
   for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#' || line[0] == 'r') continue;
+    if (line.empty() || line[0] == '#' || std::isalpha(static_cast<unsigned char>(line[0]))) continue;  // comments, header
     std::stringstream cells(line);
     std::vector<double> row;
     for (std::string c; std::getline(cells, c, ',');) row.push_back(std::stod(c));
@@ -83,6 +85,26 @@ TEST(VerifySingleFile, WithinRunSpreadIsTheDataFiles) {
   const SingleFileBin& free = single_file_band()[1];
   ASSERT_EQ(free.rho_min, 0.2);
   EXPECT_NEAR((free.v90 - free.v10) / 2.563, pooled, 0.02);
+}
+
+// The wide bottleneck beside the bottleneck band is docs/data/ao-300-bottleneck.csv (scripts/bottleneck_experiment
+// writes it), and its numbers hold together: specific flow = flow / width, flow ≈ density × speed × width.
+TEST(VerifyBottleneckExperiment, IsTheDataFileAndConsistent) {
+  const auto rows = data_rows("ao-300-bottleneck.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  ASSERT_EQ(rows[0].size(), 8u);
+  const BottleneckExperiment& e = wide_bottleneck_experiment();
+  EXPECT_EQ(e.persons, static_cast<int>(rows[0][0]));
+  EXPECT_DOUBLE_EQ(e.width_m, rows[0][1]);
+  EXPECT_DOUBLE_EQ(e.length_m, rows[0][2]);
+  EXPECT_DOUBLE_EQ(e.flow_p_per_s, rows[0][3]);
+  EXPECT_DOUBLE_EQ(e.specific_flow_p_per_ms, rows[0][4]);
+  EXPECT_DOUBLE_EQ(e.density_in_bottleneck_p_per_m2, rows[0][5]);
+  EXPECT_DOUBLE_EQ(e.speed_in_bottleneck_m_per_s, rows[0][6]);
+  EXPECT_DOUBLE_EQ(e.start_density_p_per_m2, rows[0][7]);
+  EXPECT_NEAR(e.specific_flow_p_per_ms, e.flow_p_per_s / e.width_m, 1e-3);
+  // The hydrodynamic relation J = ρ·v·b, from independent measurements (a counting line; the gap's area).
+  EXPECT_NEAR(e.density_in_bottleneck_p_per_m2 * e.speed_in_bottleneck_m_per_s * e.width_m, e.flow_p_per_s, 0.05 * e.flow_p_per_s);
 }
 
 TEST(VerifyCorridorBand, BandIsTheDataFileOnTheAreasDensities) {
