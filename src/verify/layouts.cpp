@@ -135,6 +135,26 @@ Scenario wide_bottleneck(int count, double start_density, std::vector<TypeShare>
   return s;
 }
 
+Scenario entrance_gate(int count, std::vector<TypeShare> mix, const std::string& name) {
+  Scenario s = base(name, "Entrance gate 0.5 m wide at the end of a corridor of barriers 5.6 m wide (Adrian et al. 2020, "
+                          "PedPy's user guide); counting line 'gate' across its mouth.");
+  s.geometry.walkable = {rect(-3.5, -2.0, 3.5, 8.0)};
+  auto barrier = [](double side) {  // side -1: left, +1: right (the user guide's polygons, mirrored)
+    Polygon p;
+    for (const Vec2 v : {Vec2{0.7, -1.1}, Vec2{0.25, -1.1}, Vec2{0.25, -0.15}, Vec2{0.4, 0.0}, Vec2{2.8, 0.0},
+                         Vec2{2.8, 6.7}, Vec2{3.05, 6.7}, Vec2{3.05, -0.3}, Vec2{0.7, -0.3}})
+      p.outer.push_back({side * v.x, v.y});
+    return p;
+  };
+  s.geometry.obstacles = {barrier(-1.0), barrier(+1.0)};
+  s.geometry.areas = {area("corridor", AreaKind::Origin, rect(-2.8, 0.0, 2.8, 6.7)),
+                      area("inside", AreaKind::Destination, rect(-3.5, -2.0, 3.5, -1.6))};
+  // Drawn towards +x, so that walking -y crosses it forwards (the walkable side is on its right).
+  s.geometry.lines = {line("gate", {-0.4, 0.0}, {0.4, 0.0})};
+  s.demand = {group("crowd", "corridor", "inside", count, std::move(mix))};
+  return s;
+}
+
 Scenario four_exit_room(int count, bool close_north, const std::string& name) {
   Scenario s = base(name, close_north ? "Room 30 m x 20 m, exits of the north wall closed: two 1 m exits (south wall) open."
                                       : "Room 30 m x 20 m with four 1 m exits, two in each long wall.");

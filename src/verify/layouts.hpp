@@ -46,6 +46,12 @@ Scenario room_with_door(double depth, double width, double door_width, int count
 // Counting line "bottleneck" across the gap at y = 0.
 Scenario wide_bottleneck(int count, double start_density, std::vector<TypeShare> mix, const std::string& name);
 
+// The entrance gate of Adrian, Seyfried & Sieben 2020 as PedPy's user guide draws it
+// (verify/bottleneck_experiment.hpp, "gate-050"): barriers forming a corridor 5.6 m wide (x -2.8..2.8,
+// y 0..6.7) that funnel into a gate 0.5 m wide (x -0.25..0.25) from y = 0 to -1.1, walking -y; `count`
+// start in the corridor. Counting line "gate" across the funnel's mouth at y = 0.
+Scenario entrance_gate(int count, std::vector<TypeShare> mix, const std::string& name);
+
 // RiMEA 9 / IMO 9: room 30 m × 20 m in 0.3 m walls, two 1 m exits in each long wall; with
 // `close_north` the two exits in the north wall are walled up. Destination: a ring outside the room.
 Scenario four_exit_room(int count, bool close_north, const std::string& name);

@@ -1,6 +1,8 @@
 // Flow through exits: IMO test 4 (exit flow rate), the bottleneck band test (specific flow of a room
-// emptied through one door, with a measured wide bottleneck beside it) and RiMEA test 9 / IMO test 9 (a large room with four exits, then two).
+// emptied through one door, with two measured bottlenecks beside it) and RiMEA test 9 / IMO test 9 (a large room with four exits, then two).
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "render/figures.hpp"
 #include "verify/area_meter.hpp"
@@ -77,7 +79,8 @@ TestResult bottleneck_band(const TestContext& ctx) {
                 "of door within 1.15-1.6 P/(m s) for the IMO 30-50 mix and 1.4-2.0 P/(m s) for Weidmann speeds, "
                 "for every width 0.8-2.4 m. Empirical bottleneck flows of young adults cluster at 1.4-2.0 P/(m s) "
                 "(Seyfried et al. 2009; Kretz et al. 2006; Liddle et al. 2011); the slower IMO population's band is "
-                "the task's. Shown beside it, not judged: a measured wide bottleneck (Juelich 2009_AO_300, 3 m).";
+                "the task's. Shown beside it, not judged: two measured bottlenecks in their own walls (a 3 m gap, Juelich "
+                "2009_AO_300; a 0.5 m entrance gate, Adrian et al. 2020).";
   struct Population {
     std::string name;
     std::vector<TypeShare> mix;
@@ -101,31 +104,45 @@ TestResult bottleneck_band(const TestContext& ctx) {
     for (Series& b : band(pops[p].name + " band", widths.front(), widths.back(), pops[p].lo, pops[p].hi, static_cast<int>(p)))
       series.push_back(b);
   }
-  // Beside the band, not judged: a measured wide bottleneck (verify/bottleneck_experiment.hpp) in its own
-  // geometry, from the experiment's start density, with Weidmann's free speeds (the laboratory population).
-  const BottleneckExperiment& e = wide_bottleneck_experiment();
-  const World wide = ctx.scenario("bottleneck-ao-300",
-                                  wide_bottleneck(e.persons, e.start_density_p_per_m2, {{"weidmann", 1.0}}, "bottleneck-ao-300"),
-                                  r.scenarios);
-  double wide_flow = 0.0, wide_density = 0.0, wide_speed = 0.0;
-  for (int seed = 1; seed <= seeds; ++seed) {
-    AreaMeter gap({{-0.6, -0.5}, {2.4, 0.5}}, e.width_m * 1.0, 5.0, 40.0, {0.0, 1.0});  // the gap, |y| <= 0.5 m
-    const RunResult run = ctx.run(wide, static_cast<std::uint64_t>(seed), &gap);
-    wide_flow += steady_flow(first_crossing_times(run.lines[0])) / seeds;
-    wide_density += gap.density() / seeds, wide_speed += gap.speed() / seeds;
+  // Beside the band, not judged: two measured bottlenecks (verify/bottleneck_experiment.hpp) in their own
+  // walls, from their start, with Weidmann's free speeds (the laboratory population).
+  double widest = widths.back();
+  Series model_points{"Weidmann, measured bottlenecks' walls (model)", {}, {}, false, 1},
+      experiment_points{"measured bottlenecks (experiments)", {}, {}, false, 2};
+  for (const BottleneckExperiment& e : bottleneck_experiments()) {
+    const bool wide = e.run == "ao-300";
+    const std::string name = fmt::format("bottleneck-{}", e.run);
+    const World world = ctx.scenario(name,
+                                     wide ? wide_bottleneck(e.persons, e.start_density_p_per_m2, {{"weidmann", 1.0}}, name)
+                                          : entrance_gate(e.persons, {{"weidmann", 1.0}}, name),
+                                     r.scenarios);
+    double flow = 0.0, density = 0.0, speed = 0.0;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      // The stretch of the gap the experiment's density and speed are measured over (its docs/data header).
+      AreaMeter gap = wide ? AreaMeter({{-0.6, -0.5}, {2.4, 0.5}}, e.width_m * 1.0, 5.0, 40.0, {0.0, 1.0})
+                           : AreaMeter({{-0.25, -1.1}, {0.25, -0.15}}, e.width_m * 0.95, 5.0, 50.0, {0.0, -1.0});
+      const RunResult run = ctx.run(world, static_cast<std::uint64_t>(seed), &gap);
+      flow += steady_flow(first_crossing_times(run.lines[0])) / seeds;
+      density += gap.density() / seeds, speed += gap.speed() / seeds;
+    }
+    r.notes.push_back(fmt::format(
+        "not judged, measured bottleneck {} ({} persons, gap {:.2f} m wide and {:.2f} m long, start {:.1f} P/m2; "
+        "docs/data/bottleneck-experiments.csv), Weidmann speeds: specific flow {:.3f} P/(m s) against the experiment's "
+        "{:.3f} ({:+.0f} %); in the gap {:.2f} P/m2 at {:.2f} m/s against {:.2f} P/m2 at {:.2f} m/s",
+        e.run, e.persons, e.width_m, e.length_m, e.start_density_p_per_m2, flow / e.width_m, e.specific_flow_p_per_ms,
+        100.0 * (flow / e.flow_p_per_s - 1.0), density, speed, e.density_in_bottleneck_p_per_m2, e.speed_in_bottleneck_m_per_s));
+    model_points.x.push_back(e.width_m), model_points.y.push_back(flow / e.width_m);
+    experiment_points.x.push_back(e.width_m), experiment_points.y.push_back(e.specific_flow_p_per_ms);
+    widest = std::max(widest, e.width_m);
   }
-  r.notes.push_back(fmt::format(
-      "not judged, a measured wide bottleneck (Juelich run 2009_AO_300: {} persons, gap {:.1f} m wide and {:.2f} m long, "
-      "start {:.1f} P/m2; docs/data/ao-300-bottleneck.csv), Weidmann speeds: specific flow {:.3f} P/(m s) against the "
-      "experiment's {:.3f} ({:+.0f} %); in the gap over 5-40 s {:.2f} P/m2 at {:.2f} m/s against {:.2f} P/m2 at {:.2f} m/s",
-      e.persons, e.width_m, e.length_m, e.start_density_p_per_m2, wide_flow / e.width_m, e.specific_flow_p_per_ms,
-      100.0 * (wide_flow / e.flow_p_per_s - 1.0), wide_density, wide_speed, e.density_in_bottleneck_p_per_m2,
-      e.speed_in_bottleneck_m_per_s));
-  series.push_back({"Weidmann, wide bottleneck AO 300 (model)", {e.width_m}, {wide_flow / e.width_m}, false, 1});
-  series.push_back({"wide bottleneck AO 300 (experiment)", {e.width_m}, {e.specific_flow_p_per_ms}, false, 2});
+  // Points, not curves: each is its own layout.
+  for (std::size_t k = 0; k < model_points.x.size(); ++k) {
+    series.push_back({k == 0 ? model_points.label : "", {model_points.x[k]}, {model_points.y[k]}, false, 1});
+    series.push_back({k == 0 ? experiment_points.label : "", {experiment_points.x[k]}, {experiment_points.y[k]}, false, 2});
+  }
   render_plot(ctx.figure_path("bottleneck.png"), series,
               {"bottleneck: specific flow against door width", "door width [m]", "specific flow [P/(m s)]", 900, 520, true,
-               e.width_m + 0.4});
+               widest + 0.4});
   r.figures.push_back(TestContext::figure_ref("bottleneck.png"));
   r.verdict = verdict_of(r.checks);
   return r;

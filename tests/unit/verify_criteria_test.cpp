@@ -87,24 +87,40 @@ TEST(VerifySingleFile, WithinRunSpreadIsTheDataFiles) {
   EXPECT_NEAR((free.v90 - free.v10) / 2.563, pooled, 0.02);
 }
 
-// The wide bottleneck beside the bottleneck band is docs/data/ao-300-bottleneck.csv (scripts/bottleneck_experiment
-// writes it), and its numbers hold together: specific flow = flow / width, flow ≈ density × speed × width.
+// The measured bottlenecks beside the bottleneck band are docs/data/bottleneck-experiments.csv
+// (scripts/bottleneck_experiment writes it), and each run's numbers hold together: specific flow = flow /
+// width, and the hydrodynamic relation J = ρ·v·b from independent measurements (a counting line; the gap).
 TEST(VerifyBottleneckExperiment, IsTheDataFileAndConsistent) {
-  const auto rows = data_rows("ao-300-bottleneck.csv");
-  ASSERT_EQ(rows.size(), 1u);
-  ASSERT_EQ(rows[0].size(), 8u);
-  const BottleneckExperiment& e = wide_bottleneck_experiment();
-  EXPECT_EQ(e.persons, static_cast<int>(rows[0][0]));
-  EXPECT_DOUBLE_EQ(e.width_m, rows[0][1]);
-  EXPECT_DOUBLE_EQ(e.length_m, rows[0][2]);
-  EXPECT_DOUBLE_EQ(e.flow_p_per_s, rows[0][3]);
-  EXPECT_DOUBLE_EQ(e.specific_flow_p_per_ms, rows[0][4]);
-  EXPECT_DOUBLE_EQ(e.density_in_bottleneck_p_per_m2, rows[0][5]);
-  EXPECT_DOUBLE_EQ(e.speed_in_bottleneck_m_per_s, rows[0][6]);
-  EXPECT_DOUBLE_EQ(e.start_density_p_per_m2, rows[0][7]);
-  EXPECT_NEAR(e.specific_flow_p_per_ms, e.flow_p_per_s / e.width_m, 1e-3);
-  // The hydrodynamic relation J = ρ·v·b, from independent measurements (a counting line; the gap's area).
-  EXPECT_NEAR(e.density_in_bottleneck_p_per_m2 * e.speed_in_bottleneck_m_per_s * e.width_m, e.flow_p_per_s, 0.05 * e.flow_p_per_s);
+  std::ifstream in(std::string(PEDROUTE_SOURCE_DIR) + "/docs/data/bottleneck-experiments.csv");
+  std::vector<std::pair<std::string, std::vector<double>>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line.starts_with("run,")) continue;
+    std::stringstream cells(line);
+    std::string name;
+    std::getline(cells, name, ',');
+    std::vector<double> row;
+    for (std::string c; std::getline(cells, c, ',');) row.push_back(std::stod(c));
+    rows.emplace_back(name, row);
+  }
+  const auto runs = bottleneck_experiments();
+  ASSERT_EQ(runs.size(), rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const BottleneckExperiment& e = runs[k];
+    const std::vector<double>& v = rows[k].second;
+    ASSERT_EQ(v.size(), 8u);
+    EXPECT_EQ(e.run, rows[k].first);
+    EXPECT_EQ(e.persons, static_cast<int>(v[0]));
+    EXPECT_DOUBLE_EQ(e.width_m, v[1]);
+    EXPECT_DOUBLE_EQ(e.length_m, v[2]);
+    EXPECT_DOUBLE_EQ(e.flow_p_per_s, v[3]);
+    EXPECT_DOUBLE_EQ(e.specific_flow_p_per_ms, v[4]);
+    EXPECT_DOUBLE_EQ(e.density_in_bottleneck_p_per_m2, v[5]);
+    EXPECT_DOUBLE_EQ(e.speed_in_bottleneck_m_per_s, v[6]);
+    EXPECT_DOUBLE_EQ(e.start_density_p_per_m2, v[7]);
+    EXPECT_NEAR(e.specific_flow_p_per_ms, e.flow_p_per_s / e.width_m, 1e-3) << e.run;
+    EXPECT_NEAR(e.density_in_bottleneck_p_per_m2 * e.speed_in_bottleneck_m_per_s * e.width_m, e.flow_p_per_s,
+                0.05 * e.flow_p_per_s) << e.run;
+  }
 }
 
 TEST(VerifyCorridorBand, BandIsTheDataFileOnTheAreasDensities) {
