@@ -7,16 +7,21 @@
 //    Daamen 2005); the flow rises linearly with the width (Kretz, Hengst & Vortisch 2008);
 //  * slow walkers still discharge: everyone at v0 = 0.75 m/s through a 1 m door ≥ 0.7 P/s;
 //  * RiMEA test 12 layout: the 1 m corridor carries ≥ 1.1 P/s (IMO's design value 1.3 P/(m·s) for
-//    corridors, less the IMO mix's slower free speeds), and the exit after it forms no second jam.
+//    corridors, less the IMO mix's slower free speeds), and the exit after it forms no second jam;
+//  * two measured bottlenecks in their own walls (verify/bottleneck_experiment.hpp): a 0.5 m entrance
+//    gate within 15 % of its experiment; a 3 m wide gap, 29 % below its experiment, a known deviation.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "../support/sim_test_scenarios.hpp"
 #include "sim/simulation.hpp"
+#include "verify/bottleneck_experiment.hpp"
+#include "verify/layouts.hpp"
 
 namespace pedroute {
 namespace {
@@ -128,6 +133,37 @@ TEST(SimBottleneck, Rimea12CorridorCarriesItsCapacityAndNoSecondJamAtTheExit) {
   EXPECT_LE(one_metre.transit_growth.hi, 1.15);
   // The criterion sees a real second jam: a 0.5 m exit behind the 1 m corridor trips it (seed mean).
   EXPECT_GT(run_rimea12(0.5).transit_growth.mean, 1.15);
+}
+
+// The two bottlenecks PedPy ships with their walls (docs/simulation.md, "Against two measured
+// bottlenecks"), with Weidmann's free speeds, 10 seeds, each person's first crossing. The 0.5 m gate
+// is asserted within 15 % of its experiment (+10 % measured). The 3 m gap is a known deviation: the
+// model's specific flow falls with width where both experiments stay at 2.3-2.4 P/(m s), so it runs
+// 29 % below; asserted only that it does not get worse than 40 % below, nor pass the experiment.
+TEST(SimBottleneck, MeasuredBottlenecksInTheirWalls) {
+  for (const verify::BottleneckExperiment& e : verify::bottleneck_experiments()) {
+    const bool wide = e.run == "ao-300";
+    const Scenario sc = wide ? verify::wide_bottleneck(e.persons, e.start_density_p_per_m2, {{"weidmann", 1.0}}, "ao")
+                             : verify::entrance_gate(e.persons, {{"weidmann", 1.0}}, "gate");
+    const World world = build_world(sc);
+    OverSeeds f;
+    for (int seed = 1; seed <= kSeeds; ++seed) {
+      RunOptions o;
+      o.seed = static_cast<std::uint64_t>(seed);
+      const RunResult r = simulate(world, o);
+      EXPECT_FALSE(r.timed_out);
+      f.add(steady_flow(first_crossing_times(r.lines[0])));
+    }
+    const double ratio = f.mean / e.flow_p_per_s;
+    std::printf("%s: %.3f P/(m s) (seeds %.3f-%.3f), experiment %.3f: ratio %.3f\n", std::string(e.run).c_str(),
+                f.mean / e.width_m, f.lo / e.width_m, f.hi / e.width_m, e.specific_flow_p_per_ms, ratio);
+    if (wide) {
+      EXPECT_GT(ratio, 0.6);
+      EXPECT_LT(ratio, 1.0);  // passing the experiment would be welcome: then this becomes a band
+    } else {
+      EXPECT_NEAR(ratio, 1.0, 0.15);
+    }
+  }
 }
 
 }  // namespace
