@@ -35,8 +35,10 @@ struct OverSeeds {
   void add(double v) { mean += v / kSeeds, lo = std::min(lo, v), hi = std::max(hi, v); }
 };
 
-// Flow at counting line `line` over kSeeds seeds; every run must empty the scenario.
-OverSeeds mean_flow(const Scenario& sc, std::size_t line, int count) {
+// Flow at counting line `line` over kSeeds seeds; every run must empty the scenario. With
+// `first_crossings`, each pedestrian's first forward crossing only, as the measured bottlenecks are
+// counted (a crowd that jostles across the line counts each person once).
+OverSeeds mean_flow(const Scenario& sc, std::size_t line, int count, bool first_crossings = false) {
   const World world = build_world(sc);
   OverSeeds f;
   for (int seed = 1; seed <= kSeeds; ++seed) {
@@ -44,8 +46,14 @@ OverSeeds mean_flow(const Scenario& sc, std::size_t line, int count) {
     o.seed = static_cast<std::uint64_t>(seed);
     const RunResult r = simulate(world, o);
     EXPECT_FALSE(r.timed_out);
-    EXPECT_EQ(r.lines[line].forward, count);
-    f.add(test::line_flow(r, line));
+    if (first_crossings) {
+      const std::vector<double> times = first_crossing_times(r.lines[line]);
+      EXPECT_EQ(static_cast<int>(times.size()), count);
+      f.add(steady_flow(times));
+    } else {
+      EXPECT_EQ(r.lines[line].forward, count);
+      f.add(test::line_flow(r, line));
+    }
   }
   return f;
 }
@@ -145,15 +153,7 @@ TEST(SimBottleneck, MeasuredBottlenecksInTheirWalls) {
     const bool wide = e.run == "ao-300";
     const Scenario sc = wide ? verify::wide_bottleneck(e.persons, e.start_density_p_per_m2, {{"weidmann", 1.0}}, "ao")
                              : verify::entrance_gate(e.persons, {{"weidmann", 1.0}}, "gate");
-    const World world = build_world(sc);
-    OverSeeds f;
-    for (int seed = 1; seed <= kSeeds; ++seed) {
-      RunOptions o;
-      o.seed = static_cast<std::uint64_t>(seed);
-      const RunResult r = simulate(world, o);
-      EXPECT_FALSE(r.timed_out);
-      f.add(steady_flow(first_crossing_times(r.lines[0])));
-    }
+    const OverSeeds f = mean_flow(sc, 0, e.persons, true);
     const double ratio = f.mean / e.flow_p_per_s;
     std::printf("%s: %.3f P/(m s) (seeds %.3f-%.3f), experiment %.3f: ratio %.3f\n", std::string(e.run).c_str(),
                 f.mean / e.width_m, f.lo / e.width_m, f.hi / e.width_m, e.specific_flow_p_per_ms, ratio);
