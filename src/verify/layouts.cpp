@@ -155,6 +155,11 @@ Scenario entrance_gate(int count, std::vector<TypeShare> mix, const std::string&
   return s;
 }
 
+Scenario measured_bottleneck(const BottleneckExperiment& run, std::vector<TypeShare> mix, const std::string& name) {
+  return run.run == "ao-300" ? wide_bottleneck(run.persons, run.start_density_p_per_m2, std::move(mix), name)
+                             : entrance_gate(run.persons, std::move(mix), name);
+}
+
 Scenario four_exit_room(int count, bool close_north, const std::string& name) {
   Scenario s = base(name, close_north ? "Room 30 m x 20 m, exits of the north wall closed: two 1 m exits (south wall) open."
                                       : "Room 30 m x 20 m with four 1 m exits, two in each long wall.");

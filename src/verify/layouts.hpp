@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scenario/scenario.hpp"
+#include "verify/bottleneck_experiment.hpp"
 
 namespace pedroute::verify {
 
@@ -51,6 +52,10 @@ Scenario wide_bottleneck(int count, double start_density, std::vector<TypeShare>
 // y 0..6.7) that funnel into a gate 0.5 m wide (x -0.25..0.25) from y = 0 to -1.1, walking -y; `count`
 // start in the corridor. Counting line "gate" across the funnel's mouth at y = 0.
 Scenario entrance_gate(int count, std::vector<TypeShare> mix, const std::string& name);
+
+// The layout of a measured bottleneck run (verify/bottleneck_experiment.hpp): wide_bottleneck for
+// "ao-300", entrance_gate for "gate-050", with the run's persons and start density.
+Scenario measured_bottleneck(const BottleneckExperiment& run, std::vector<TypeShare> mix, const std::string& name);
 
 // RiMEA 9 / IMO 9: room 30 m × 20 m in 0.3 m walls, two 1 m exits in each long wall; with
 // `close_north` the two exits in the north wall are walled up. Destination: a ring outside the room.

@@ -107,15 +107,11 @@ TestResult bottleneck_band(const TestContext& ctx) {
   // Beside the band, not judged: two measured bottlenecks (verify/bottleneck_experiment.hpp) in their own
   // walls, from their start, with Weidmann's free speeds (the laboratory population).
   double widest = widths.back();
-  Series model_points{"Weidmann, measured bottlenecks' walls (model)", {}, {}, false, 1},
-      experiment_points{"measured bottlenecks (experiments)", {}, {}, false, 2};
+  bool first = true;
   for (const BottleneckExperiment& e : bottleneck_experiments()) {
     const bool wide = e.run == "ao-300";
     const std::string name = fmt::format("bottleneck-{}", e.run);
-    const World world = ctx.scenario(name,
-                                     wide ? wide_bottleneck(e.persons, e.start_density_p_per_m2, {{"weidmann", 1.0}}, name)
-                                          : entrance_gate(e.persons, {{"weidmann", 1.0}}, name),
-                                     r.scenarios);
+    const World world = ctx.scenario(name, measured_bottleneck(e, {{"weidmann", 1.0}}, name), r.scenarios);
     double flow = 0.0, density = 0.0, speed = 0.0;
     for (int seed = 1; seed <= seeds; ++seed) {
       // The stretch of the gap the experiment's density and speed are measured over (its docs/data header).
@@ -131,14 +127,10 @@ TestResult bottleneck_band(const TestContext& ctx) {
         "{:.3f} ({:+.0f} %); in the gap {:.2f} P/m2 at {:.2f} m/s against {:.2f} P/m2 at {:.2f} m/s",
         e.run, e.persons, e.width_m, e.length_m, e.start_density_p_per_m2, flow / e.width_m, e.specific_flow_p_per_ms,
         100.0 * (flow / e.flow_p_per_s - 1.0), density, speed, e.density_in_bottleneck_p_per_m2, e.speed_in_bottleneck_m_per_s));
-    model_points.x.push_back(e.width_m), model_points.y.push_back(flow / e.width_m);
-    experiment_points.x.push_back(e.width_m), experiment_points.y.push_back(e.specific_flow_p_per_ms);
-    widest = std::max(widest, e.width_m);
-  }
-  // Points, not curves: each is its own layout.
-  for (std::size_t k = 0; k < model_points.x.size(); ++k) {
-    series.push_back({k == 0 ? model_points.label : "", {model_points.x[k]}, {model_points.y[k]}, false, 1});
-    series.push_back({k == 0 ? experiment_points.label : "", {experiment_points.x[k]}, {experiment_points.y[k]}, false, 2});
+    // Points, not curves (each run is its own layout); the legend names the first of each kind.
+    series.push_back({first ? "Weidmann, measured bottlenecks' walls (model)" : "", {e.width_m}, {flow / e.width_m}, false, 1});
+    series.push_back({first ? "measured bottlenecks (experiments)" : "", {e.width_m}, {e.specific_flow_p_per_ms}, false, 2});
+    widest = std::max(widest, e.width_m), first = false;
   }
   render_plot(ctx.figure_path("bottleneck.png"), series,
               {"bottleneck: specific flow against door width", "door width [m]", "specific flow [P/(m s)]", 900, 520, true,

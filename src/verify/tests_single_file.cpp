@@ -77,13 +77,14 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
       p90{"experiments, 90 %", {}, {}, true, 1};
   // Every walker's line density and speed, every 0.5 s of the steady state, pooled over the rings: the
   // experiments' points are such samples (docs/verification.md, rimea-16).
-  ring.sample_every_s = 0.5;
+  PeriodicCorridor sampled = ring;
+  sampled.sample_every_s = 0.5;
   std::vector<LineSample> samples;
   for (double rho : set) {
     const int n = static_cast<int>(std::lround(rho * ring.length_m));
     double speed = 0.0, offset = 0.0, slowest = 0.0;
     for (int seed = 1; seed <= seeds; ++seed) {
-      const FdPoint p = periodic_fd(n / (ring.length_m * ring.width_m), static_cast<std::uint64_t>(seed), params, ring);
+      const FdPoint p = periodic_fd(n / (ring.length_m * ring.width_m), static_cast<std::uint64_t>(seed), params, sampled);
       speed += p.speed / seeds, offset += p.axis_offset_m / seeds, slowest += p.slowest_v0 / seeds;
       samples.insert(samples.end(), p.line_samples.begin(), p.line_samples.end());
     }
@@ -103,12 +104,12 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
     for (const LineSample& s : samples)
       if (s.line_density >= b.rho_min && s.line_density < b.rho_max && s.speed >= 0.0) in_bin.push_back(s.speed);
     if (in_bin.empty()) continue;
-    const double m10 = percentile(in_bin, 10), m50 = percentile(in_bin, 50), m90 = percentile(in_bin, 90);
     const std::string bin = fmt::format("{:.1f}-{:.1f} P/m", b.rho_min, b.rho_max);
     if (in_bin.size() < kMinSamplesPerBin) {
       r.notes.push_back(fmt::format("bin {}: {} samples, fewer than {}: not judged", bin, in_bin.size(), kMinSamplesPerBin));
       continue;
     }
+    const double m10 = percentile(in_bin, 10), m50 = percentile(in_bin, 50), m90 = percentile(in_bin, 90);
     binned.x.push_back(0.5 * (b.rho_min + b.rho_max)), binned.y.push_back(m50);
     r.notes.push_back(fmt::format("bin {}: {} samples, model {:.3f} / {:.3f} / {:.3f} m/s, experiments {:.3f} / {:.3f} / {:.3f} m/s (10/50/90 %)",
                                   bin, in_bin.size(), m10, m50, m90, b.v10, b.v50, b.v90));
@@ -116,7 +117,7 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
   }
   // Why not the experiments' 0.8 m: there the file does not stay one (diagnostic, not judged).
   PeriodicCorridor wide = ring;
-  wide.width_m = 0.8, wide.sample_every_s = 0.0;
+  wide.width_m = 0.8;
   const FdPoint w = periodic_fd(1.5 / wide.width_m, 1, params, wide);
   r.notes.push_back(fmt::format("diagnostic, the experiments' 0.8 m width at 1.5 P/m: {:.3f} m/s, centres {:.3f} m "
                                 "from the axis on average (one file would be about 0)",
@@ -124,7 +125,7 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
   // The low end hangs on the spread of free speeds within a ring, which the data bound only from above:
   // everyone at the median free speed (diagnostic, not judged).
   PeriodicCorridor uniform = ring;
-  uniform.v0_sd = 0.0, uniform.sample_every_s = 0.0;
+  uniform.v0_sd = 0.0;
   for (double rho : {0.5, 0.7}) {
     const FdPoint at = periodic_fd(rho / uniform.width_m, 1, params, uniform);
     r.notes.push_back(fmt::format("diagnostic, everyone at {:.2f} m/s (no spread) at {:.1f} P/m: {:.3f} m/s (seed 1)",
@@ -132,7 +133,6 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
   }
   // The population the suite used before (Weidmann's), at one density of each regime (diagnostic, not judged).
   PeriodicCorridor weidmann = ring;
-  weidmann.sample_every_s = 0.0;
   weidmann.v0_mean = PeriodicCorridor{}.v0_mean, weidmann.v0_sd = PeriodicCorridor{}.v0_sd;
   for (double rho : {0.5, 1.5}) {
     const FdPoint at = periodic_fd(rho / weidmann.width_m, 1, params, weidmann);

@@ -151,9 +151,7 @@ TEST(SimBottleneck, Rimea12CorridorCarriesItsCapacityAndNoSecondJamAtTheExit) {
 TEST(SimBottleneck, MeasuredBottlenecksInTheirWalls) {
   for (const verify::BottleneckExperiment& e : verify::bottleneck_experiments()) {
     const bool wide = e.run == "ao-300";
-    const Scenario sc = wide ? verify::wide_bottleneck(e.persons, e.start_density_p_per_m2, {{"weidmann", 1.0}}, "ao")
-                             : verify::entrance_gate(e.persons, {{"weidmann", 1.0}}, "gate");
-    const OverSeeds f = mean_flow(sc, 0, e.persons, true);
+    const OverSeeds f = mean_flow(verify::measured_bottleneck(e, {{"weidmann", 1.0}}, std::string(e.run)), 0, e.persons, true);
     const double ratio = f.mean / e.flow_p_per_s;
     std::printf("%s: %.3f P/(m s) (seeds %.3f-%.3f), experiment %.3f: ratio %.3f\n", std::string(e.run).c_str(),
                 f.mean / e.width_m, f.lo / e.width_m, f.hi / e.width_m, e.specific_flow_p_per_ms, ratio);
