@@ -4,7 +4,8 @@
 // outside the experiment's densities). plot=FILE.png draws the sweep against both references.
 //
 //   fd_sweep [width=3] [length=60] [seeds=3] [rho=0.5,1,1.5,2,2.5,3,4] [v0=1.34] [v0_sd=0.26]
-//            [r_min=0.2] [r_max=0.25] [a_wall=] [b_wall=] [noise=] [search_radius=] [dt=0.05]
+//            [r_min=0.185] [r_max=0.235] [stepping_space=0.15] [a_wall=] [b_wall=] [noise=] [search_radius=]
+//            [dt=0.05]
 //            [tau= a_iso= b_iso= lambda= a_mean= b_mean= vd= (reference parameters: diagnostics only)]
 //            [warmup=40] [measure=40] [plot=FILE.png] [label=model]
 #include <fmt/format.h>
@@ -26,7 +27,8 @@ int main(int argc, char** argv) {
   using namespace pedroute;
   std::map<std::string, std::string> kv{{"width", "3"},    {"length", "60"}, {"seeds", "3"},
                                         {"rho", "0.5,1,1.5,2,2.5,3,4"},     {"v0", "1.34"},
-                                        {"v0_sd", "0.26"}, {"r_min", "0.2"}, {"r_max", "0.25"},
+                                        {"v0_sd", "0.26"}, {"r_min", fmt::format("{}", PedestrianType{}.radius_min)},
+                                        {"r_max", fmt::format("{}", PedestrianType{}.radius_max)},
                                         {"warmup", "40"},  {"measure", "40"}, {"dt", "0.05"},
                                         {"plot", ""},      {"label", "model"}};
   SocialForceParams p;
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
     if (key == "a_wall") p.a_wall = std::stod(val);
     else if (key == "b_wall") p.b_wall = std::stod(val);
     else if (key == "noise") p.noise = std::stod(val);
+    else if (key == "stepping_space") p.stepping_space_s = std::stod(val);
     else if (key == "search_radius") p.search_radius = std::stod(val);
     // The documented reference parameters: diagnostics only, never calibrated (docs/simulation.md).
     else if (key == "tau") p.tau_s = std::stod(val);

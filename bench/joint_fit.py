@@ -63,6 +63,8 @@ REFERENCE = {"tau": 0.4, "a_iso": 2.72, "b_iso": 0.2, "lambda": 0.176, "a_mean":
 def args_of(p):
     out = [f"{k}={p[k]:.4g}" for k in ("tau", "a_iso", "b_iso", "lambda", "a_mean", "b_mean", "vd")]
     out += [f"r_min={p['r_mid'] - 0.025:.4g}", f"r_max={p['r_mid'] + 0.025:.4g}"]
+    # The search was run on rigid discs, before the stepping space (docs/simulation.md): keep it so.
+    out += ["stepping_space=0"]
     return out
 
 
@@ -167,7 +169,9 @@ def model_file(p, path):
     keys = {"tau": "tau_s", "a_iso": "a_iso", "b_iso": "b_iso", "lambda": "lambda", "a_mean": "a_mean",
             "b_mean": "b_mean", "vd": "vd_s"}
     radius = {"min": round(p["r_mid"] - 0.025, 6), "max": round(p["r_mid"] + 0.025, 6)}
-    model = {"model": {"parameters": {keys[k]: round(p[k], 6) for k in keys}, "radius": radius}}
+    parameters = {keys[k]: round(p[k], 6) for k in keys}
+    parameters["stepping_space_s"] = 0.0  # rigid discs, as the search was run (see args_of)
+    model = {"model": {"parameters": parameters, "radius": radius}}
     with open(path, "w") as fh:
         json.dump(model, fh, indent=2)
 

@@ -1,9 +1,9 @@
 // Door-capacity sweep (docs/simulation.md, "Calibration of our own assumptions"): runs the bottleneck
 // layouts of tests/validation/sim_bottleneck_test.cpp for one set of the parameters that are our
-// assumptions (wall force, body radii) and prints one CSV row per layout: mean, min and max over the
+// assumptions (wall force, body radii, stepping space) and prints one CSV row per layout: mean, min and max over the
 // seeds of the flow measured at the door line. bench/wall_sweep.sh loops it over a grid.
 //
-//   wall_sweep [a_wall=] [b_wall=] [wall_range=] [wall_w= (1: w(φ) on walls)] [r_min=] [r_max=]
+//   wall_sweep [a_wall=] [b_wall=] [wall_range=] [wall_w= (1: w(φ) on walls)] [r_min=] [r_max=] [stepping_space=]
 //              [use_mean=1 (diagnostics only)] [tau= a_iso= b_iso= lambda= a_mean= b_mean= vd= (the
 //              documented reference parameters: diagnostics only, never calibrated)] [search_radius=] [wall_penalty=0|1] [wall_penalty_range=]
 //              [wall_penalty_min_speed=] [wall_penalty_in_narrow_passages=0|1] [dt=] [rimea12_v0= (>0: everyone at that speed)] [seeds=3]
@@ -36,6 +36,7 @@ struct Settings {
                                         {"wall_range", str(SocialForceParams{}.wall_range)},
                                         {"wall_w", SocialForceParams{}.wall_anisotropy ? "1" : "0"},
                                         {"use_mean", "1"},
+                                        {"stepping_space", str(SocialForceParams{}.stepping_space_s)},
                                         // The documented reference parameters: diagnostics only (docs/simulation.md).
                                         {"tau", str(SocialForceParams{}.tau_s)},
                                         {"a_iso", str(SocialForceParams{}.a_iso)},
@@ -68,6 +69,7 @@ void apply(const Settings& s, Scenario& sc) {
     p.tau_s = s.num("tau"), p.a_iso = s.num("a_iso"), p.b_iso = s.num("b_iso"), p.lambda = s.num("lambda");
     p.a_mean = s.num("a_mean"), p.b_mean = s.num("b_mean"), p.vd_s = s.num("vd");
     p.search_radius = s.num("search_radius");
+    p.stepping_space_s = s.num("stepping_space");
   };
   sc.grid.wall_penalty = s.num("wall_penalty") != 0.0;
   sc.grid.wall_penalty_range = s.num("wall_penalty_range");

@@ -9,7 +9,9 @@ seeds=${2:-3}
 out=docs/data/wall-sweep.csv
 tmp=$out.tmp
 echo "a_wall,b_wall,wall_range,wall_anisotropy,r_min,r_max,layout,width_m,unit,mean,min,max" >"$tmp"
-run() { "$build/wall_sweep" seeds="$seeds" "$@" >>"$tmp"; }
+# The wall force was calibrated on rigid discs of 0.20-0.25 m, before the stepping space
+# (docs/simulation.md, "Stepping space"); the sweep keeps that model so it reproduces the CSV.
+run() { "$build/wall_sweep" seeds="$seeds" stepping_space=0 r_min=0.2 r_max=0.25 "$@" >>"$tmp"; }
 range() { awk -v b="$1" 'BEGIN { r = 10 * b; print (r < 0.5 ? 0.5 : r) }'; }
 run a_wall=0 wall_w=0
 for ww in 0 1; do

@@ -39,6 +39,15 @@ inline Vec2 circular_force(double a, double inv_b, const Separation& s, double r
   return {f * s.d.x, f * s.d.y};
 }
 
+// Stepping space (our assumption, docs/simulation.md "Stepping space"): the room a walker claims toward β
+// grows with its own speed toward β, c·max(0, v_α·(x_β − x_α))/|d|, added to R_α + R_β in the circular
+// term. Only α's own velocity counts, and only toward β, so a body standing still or walking away is the
+// rigid disc, and a jam (v ≈ 0) keeps the packing of its radii. The caller passes c·v_α, computed once per
+// agent; the max comes before the division so the term stays off the chain from 1/|d| to the exponential.
+inline double stepping_space(Vec2 c_times_v_alpha, const Separation& s) {
+  return std::max(-(c_times_v_alpha.x * s.d.x + c_times_v_alpha.y * s.d.y), 0.0) * s.inv_dist;
+}
+
 // Elliptical II (Johansson et al. 2007, eq. 3–4), y = (v_β − v_α)·Δt:
 // 2b = √((|d| + |d − y|)² − |y|²), f = a·exp(−b/B)·(|d| + |d − y|)/(2b)·½(d/|d| + (d − y)/|d − y|),
 // with b ≥ 1 mm and d/|d| for the second unit vector where d − y vanishes (exactly head-on).

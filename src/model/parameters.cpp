@@ -5,7 +5,8 @@ namespace pedroute {
 std::optional<SocialForceParams> social_force_preset(const std::string& name) {
   SocialForceParams p;  // reference-tool defaults (spec §3)
   if (name == "viswalk") return p;
-  // Johansson, Helbing & Shukla (2007), Table 1 fits; one interaction term each.
+  // Johansson, Helbing & Shukla (2007), Table 1 fits; one interaction term each, rigid discs as fitted.
+  p.stepping_space_s = 0.0;
   if (name == "johansson-circular") {
     p.use_mean = false;
     p.a_iso = 0.42, p.b_iso = 1.65, p.lambda = 0.12;

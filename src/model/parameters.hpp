@@ -25,6 +25,9 @@ struct SocialForceParams {
   double b_wall = 0.05;        // wall repulsion range [m]
   double wall_range = 0.5;     // walls farther than this are ignored [m] (force there < 3e-3·a_wall)
   bool wall_anisotropy = true; // w(φ) also weights the wall force
+  // Stepping space: in the circular term α's radius toward β grows by this times α's speed toward β
+  // (our assumption, calibrated with the radii: docs/simulation.md, "Stepping space") [s]. 0 = rigid discs.
+  double stepping_space_s = 0.15;
   double vmax_factor = 1.3;    // |v| ≤ vmax_factor·v0 (ASSUMPTION)
   bool use_iso = true;         // circular term on/off
   bool use_mean = true;        // elliptical-II term on/off

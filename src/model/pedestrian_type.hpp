@@ -22,8 +22,10 @@ struct SpeedDistribution {
 struct PedestrianType {
   std::string name;
   SpeedDistribution speed;
-  double radius_min = 0.20;  // body radius uniform in [min, max] (ASSUMPTION, spec §3)
-  double radius_max = 0.25;
+  // Body radius uniform in [min, max] (our assumption, calibrated with the stepping space:
+  // docs/simulation.md, "Stepping space").
+  double radius_min = 0.185;
+  double radius_max = 0.235;
   SocialForceParams params;
 };
 

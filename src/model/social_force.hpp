@@ -1,6 +1,7 @@
 // model: the operational model. Social Force (Helbing & Molnár 1995, Phys. Rev. E 51, 4282;
 // Johansson, Helbing & Shukla 2007, Adv. Complex Syst. 10, 271) combined as the reference tool does
-// (spec §3): driving term + isotropic circular repulsion + forward elliptical-II ("mean") term +
+// (spec §3): driving term + isotropic circular repulsion (with our stepping space: a body reaches further
+// toward a neighbour the faster it walks at it, docs/simulation.md) + forward elliptical-II ("mean") term +
 // exponential wall repulsion (one per local minimum of the wall distance) + zero-mean noise, with a
 // hard constraint that no centre ever crosses a wall. The update is parallel and deterministic: every agent reads step t and writes step t+1, and
 // the noise is a counter-based hash of (seed, pedestrian id, step).

@@ -29,7 +29,8 @@ using namespace json_input;
 // Every SocialForceParams field, by its C++ name (scenario keys are the same names).
 #define PEDROUTE_SOCIAL_FORCE_FIELDS(X) \
   X(tau_s) X(a_iso) X(b_iso) X(lambda) X(a_mean) X(b_mean) X(vd_s) X(noise) X(neighbours) \
-  X(search_radius) X(a_wall) X(b_wall) X(wall_range) X(wall_anisotropy) X(vmax_factor) X(use_iso) X(use_mean)
+  X(search_radius) X(a_wall) X(b_wall) X(wall_range) X(wall_anisotropy) X(vmax_factor) X(use_iso) X(use_mean) \
+  X(stepping_space_s)
 
 // The scenario's own reads (points, rings, polygons) on top of the typed JSON reads.
 class Parser : public Reader {
@@ -167,6 +168,7 @@ void parse_parameters(const Parser& P, const json& j, const std::string& ptr, So
   P.opt(j, ptr, "vmax_factor", p.vmax_factor, {1.0, 10.0});
   P.opt(j, ptr, "use_iso", p.use_iso);
   P.opt(j, ptr, "use_mean", p.use_mean);
+  P.opt(j, ptr, "stepping_space_s", p.stepping_space_s, kNonNegative);
 }
 
 SpeedDistribution parse_speed(const Parser& P, const json& j, const std::string& ptr) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "model/parameters.hpp"
+#include "model/pedestrian_type.hpp"
 
 namespace pedroute {
 
@@ -22,7 +23,7 @@ struct PeriodicCorridor {
   double warmup_s = 40.0;   // from the lattice start to the steady state
   double measure_s = 40.0;  // averaging window
   double v0_mean = 1.34, v0_sd = 0.26;  // Weidmann (1993) free speeds, normal, clipped to [0.3, 2.5]
-  double radius_min = 0.20, radius_max = 0.25;
+  double radius_min = PedestrianType{}.radius_min, radius_max = PedestrianType{}.radius_max;
   // One file only (a ring): every sample_every_s of the averaging window, each walker's line density and
   // speed, measured as single-file experiments are (see LineSample). 0 = none.
   double sample_every_s = 0.0;

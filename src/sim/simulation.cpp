@@ -402,7 +402,7 @@ void Run::place_count_group(int g) {
     const int capacity = static_cast<int>(hex_lattice_sites(in.box, in.min_spacing, in.clearance, rule, fixed).size());
     const double area = area_of(sc_.geometry.areas[r.origin].polygon);
     const std::string limit = fmt::format(
-        "at most {} ({:.2f} P/m²) for radii {:.2f}-{:.2f} m (hexagonal lattice at spacing {:.3f} m, {:.0f} % of the "
+        "at most {} ({:.2f} P/m²) for radii {:g}-{:g} m (hexagonal lattice at spacing {:.3f} m, {:.0f} % of the "
         "floor covered, centres >= {:.2f} m from walls)",
         capacity, capacity / area, r_min, r_max, in.min_spacing, 100.0 * kJammingPackingFraction, in.clearance);
     throw PlacementError(g,

@@ -42,7 +42,7 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
   const PedestrianType& body = reference_type(ctx.model());
   ring.radius_min = body.radius_min, ring.radius_max = body.radius_max;
   const SocialForceParams& params = ctx.model().params;
-  // The narrowest corridor the bodies can be placed in (2·R_max plus 0.05 m; 0.55 m for the default
+  // The narrowest corridor the bodies can be placed in (2·R_max plus 0.05 m; 0.52 m for the default
   // bodies): in the experiments' 0.8 m the model's noise staggers the file into two (see the note below).
   ring.width_m = 2.0 * ring.radius_max + 0.05;
   ring.dt_s = ctx.model().time_step_s;
@@ -58,7 +58,7 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
   ring.v0_mean = bin_of(0.3)->v50;
   ring.v0_sd = single_file_within_run_free_speed_sd();
   r.layout = fmt::format("A ring of one file: a periodic corridor {:g} m long and {:g} m wide (the narrowest the bodies, "
-                         "R {:.2f}-{:.2f} m, can be placed in), the experiments' free speeds {:.2f} +- {:.2f} m/s (their 0.2-0.4 P/m bin), "
+                         "R {:g}-{:g} m, can be placed in), the experiments' free speeds {:.2f} +- {:.2f} m/s (their 0.2-0.4 P/m bin), "
                          "the model's parameters; rings at line densities N/L = {} P/m, {} seed(s) each, {:g}-{:g} s after a lattice "
                          "start. Every 0.5 s each walker is sampled as the experiments' points are: its 1-D Voronoi line density "
                          "2 / (distance between the walkers in front and behind) and its speed over {:g} s. The run is the model "

@@ -117,6 +117,25 @@ TEST(Random, CounterBasedUniformIsUniform) {
 }
 
 // Single agent in free space, no noise: relaxes to v0·e with time constant τ (analytic).
+// Stepping space (docs/simulation.md): c·max(0, v_α·(x_β − x_α)/|d|), α's own speed toward β only; the
+// function takes c·v_α.
+TEST(SocialForceTerms, SteppingSpaceIsTheWalkersOwnSpeedTowardTheOther) {
+  const Separation ahead = separation({-0.6, 0.0});  // β 0.6 m ahead of α in +x (d = x_α − x_β)
+  const auto c_v = [](double c, Vec2 v) { return Vec2{c * v.x, c * v.y}; };
+  EXPECT_NEAR(stepping_space(c_v(0.15, {1.2, 0.0}), ahead), 0.18, 1e-15);  // walking at β: 0.15 s × 1.2 m/s
+  EXPECT_NEAR(stepping_space(c_v(0.15, {1.2, 0.5}), ahead), 0.18, 1e-15);  // a sideways component adds nothing
+  EXPECT_DOUBLE_EQ(stepping_space(c_v(0.15, {0.0, 0.7}), ahead), 0.0);     // walking past β
+  EXPECT_DOUBLE_EQ(stepping_space(c_v(0.15, {-1.0, 0.0}), ahead), 0.0);    // walking away from β
+  EXPECT_DOUBLE_EQ(stepping_space(c_v(0.0, {1.2, 0.0}), ahead), 0.0);      // rigid discs
+  // At 45° to the line of centres only the component toward β counts: |v|·cos 45°.
+  EXPECT_NEAR(stepping_space(c_v(0.2, {1.0, 1.0}), separation({-1.0, -1.0})), 0.2 * std::sqrt(2.0), 1e-12);
+  // In the circular term it acts as a larger radius sum: the push from β ahead grows by exp(c·v/B).
+  const double r = 0.45, c = 0.15, v = 1.0;
+  const Vec2 rigid = circular_force(2.72, 1.0 / 0.2, ahead, r);
+  const Vec2 walking = circular_force(2.72, 1.0 / 0.2, ahead, r + stepping_space(c_v(c, {v, 0.0}), ahead));
+  EXPECT_NEAR(walking.x / rigid.x, std::exp(c * v / 0.2), 1e-12);
+}
+
 TEST(SocialForceModel, FreeAgentRelaxesWithTau) {
   SocialForceParams p;
   p.noise = 0.0;
@@ -158,7 +177,9 @@ TEST(SocialForceModel, AccelerationIsDrivingPlusTheTestedPairTerms) {
     const double cos_phi = -dot(des[a], s.d) * s.inv_dist;
     const double w = anisotropy(p.lambda, cos_phi);
     Vec2 expected = (1.0 / p.tau_s) * (v0[a] * des[a] - vel[a]);
-    expected = expected + circular_force(p.a_iso * w, 1.0 / p.b_iso, s, rad[a] + rad[b]);
+    // Stepping space: α's radius toward β grows by c times α's own speed toward β (written out here).
+    const double toward = std::max(dot(vel[a], pos[b] - pos[a]) / norm(pos[b] - pos[a]), 0.0);
+    expected = expected + circular_force(p.a_iso * w, 1.0 / p.b_iso, s, rad[a] + rad[b] + p.stepping_space_s * toward);
     if (cos_phi > 0.0) expected = expected + elliptical2_force(p.a_mean * w, 1.0 / p.b_mean, s, p.vd_s * (vel[b] - vel[a]));
     const Vec2 acc = model.acceleration(state, a, 0);
     EXPECT_NEAR(acc.x, expected.x, 1e-12) << "agent " << a;

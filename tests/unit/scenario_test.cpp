@@ -296,8 +296,8 @@ TEST(Scenario, ModelRadiusIsEveryTypesBodyUnlessATypeSetsItsOwn) {
     EXPECT_EQ(u->radius_min, t.radius_min) << t.name;
     EXPECT_EQ(u->radius_max, t.radius_max) << t.name;
   }
-  // Without it, the built-in bodies (ASSUMPTION: 0.20-0.25 m).
-  EXPECT_EQ(parse_scenario(base().dump(), kFile).find_type("weidmann")->radius_min, 0.20);
+  // Without it, the built-in bodies (our assumption, PedestrianType's defaults).
+  EXPECT_EQ(parse_scenario(base().dump(), kFile).find_type("weidmann")->radius_min, PedestrianType{}.radius_min);
   json bad = base();
   bad["model"] = json::parse(R"({"radius": {"min": 0.25, "max": 0.2}})");
   EXPECT_NE(rejected(bad, "/model/radius/max").find("below min"), std::string::npos);

@@ -236,8 +236,8 @@ TEST(SimDemand, PlacementIsNonOverlappingAndInsideOrigin) {
   for (const auto& p : r.pedestrians) {
     EXPECT_GE(p.v0, 0.71);
     EXPECT_LE(p.v0, 1.62);
-    EXPECT_GE(p.radius, 0.20);
-    EXPECT_LE(p.radius, 0.25);
+    EXPECT_GE(p.radius, PedestrianType{}.radius_min);
+    EXPECT_LE(p.radius, PedestrianType{}.radius_max);
   }
 }
 

@@ -9,7 +9,7 @@
 //  * RiMEA test 12 layout: the 1 m corridor carries ≥ 1.1 P/s (IMO's design value 1.3 P/(m·s) for
 //    corridors, less the IMO mix's slower free speeds), and the exit after it forms no second jam;
 //  * two measured bottlenecks in their own walls (verify/bottleneck_experiment.hpp): a 0.5 m entrance
-//    gate within 15 % of its experiment; a 3 m wide gap, 29 % below its experiment, a known deviation.
+//    gate within 15 % of its experiment; a 3 m wide gap, 37 % below its experiment, a known deviation.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -145,9 +145,10 @@ TEST(SimBottleneck, Rimea12CorridorCarriesItsCapacityAndNoSecondJamAtTheExit) {
 
 // The two bottlenecks PedPy ships with their walls (docs/simulation.md, "Against two measured
 // bottlenecks"), with Weidmann's free speeds, 10 seeds, each person's first crossing. The 0.5 m gate
-// is asserted within 15 % of its experiment (+10 % measured). The 3 m gap is a known deviation: the
+// is asserted within 15 % of its experiment (+5 % measured). The 3 m gap is a known deviation: the
 // model's specific flow falls with width where both experiments stay at 2.3-2.4 P/(m s), so it runs
-// 29 % below; asserted only that it does not get worse than 40 % below, nor pass the experiment.
+// 37 % below (29 % with rigid discs, before the stepping space); asserted only that it does not get
+// worse than 40 % below, nor pass the experiment.
 TEST(SimBottleneck, MeasuredBottlenecksInTheirWalls) {
   for (const verify::BottleneckExperiment& e : verify::bottleneck_experiments()) {
     const bool wide = e.run == "ao-300";

@@ -2,8 +2,7 @@
 // parameters and Weidmann free speeds (1.34 ± 0.26 m/s) in a periodic straight corridor 60 m × 3 m
 // (sim/periodic_corridor.hpp), from a jittered hexagonal lattice, 40 s to the steady
 // state and 40 s of averaging, 3 seeds. The mean speed must fall with density and lie within ±30 % of
-// Weidmann (1993): v(ρ) = 1.34·(1 − exp(−1.913·(1/ρ − 1/5.4))) from 0.5 to 4 P/m² — except at 2.5
-// and 3 P/m², where the model is known to be too fast (see the test). The same model in a corridor
+// Weidmann (1993): v(ρ) = 1.34·(1 − exp(−1.913·(1/ρ − 1/5.4))) from 0.5 to 4 P/m². The same model in a corridor
 // 1.8 m wide against a corridor experiment's speed band (the Jülich UO runs, Zhang et al. 2011).
 #include <cmath>
 #include <cstdio>
@@ -29,15 +28,9 @@ TEST(SimFundamentalDiagram, SpeedFallsWithDensityNearWeidmann) {
     EXPECT_LT(speed, previous) << "rho " << rho;
     previous = speed;
     EXPECT_GT(speed, 0.7 * ref) << "rho " << rho;
-    // KNOWN DEVIATION, not a pass (docs/simulation.md, "Open problems"; issue #10 stays open on it):
-    // with the reference parameters and the calibrated walls the model is +39 % / +45 % faster than
-    // Weidmann at 2.5 / 3 P/m² in the periodic corridor, outside the ±30 % band. There the test only
-    // guards against it getting worse (+55 %); everywhere else it asserts the band. Why: the circular
-    // term's decay length B_iso = 0.2 m (a documented default) keeps the speed up to near body contact
-    // and then drops it within centimetres, where Weidmann's relation decays over about 0.5 m; no
-    // radius, time step, search radius or wall setting changes that shape (the scans in the docs).
-    const bool known_deviation = rho == 2.5 || rho == 3.0;
-    EXPECT_LT(speed, (known_deviation ? 1.55 : 1.3) * ref) << "rho " << rho;
+    // The band everywhere. Before the stepping space (rigid discs, R 0.20–0.25 m) the model was +39 % /
+    // +45 % at 2.5 / 3 P/m², outside it (docs/simulation.md, "Stepping space").
+    EXPECT_LT(speed, 1.3 * ref) << "rho " << rho;
   }
 }
 
@@ -54,13 +47,13 @@ TEST(SimFundamentalDiagram, CorridorExperimentBandHoldsBetweenItsEnds) {
     ASSERT_TRUE(band.has_value()) << rho;
     std::printf("rho %.2f P/m2: speed %.3f m/s, experiment %.3f-%.3f m/s\n", rho, speed, band->v10, band->v90);
     // KNOWN DEVIATIONS, not passes (docs/simulation.md, "Open problems"): below the band at 0.5–1 P/m²
-    // (the mean term's drag at 1–2 m, ~25 % under the experiment's median) and above it at 2.5–3.25
-    // P/m² (B_iso's short decay, as against Weidmann). There the test guards only against them
-    // getting worse; in between, and at 3.5 P/m², it asserts the band.
+    // (the mean term's drag at 1–2 m, ~25 % under the experiment's median), and 1–2 % above it at
+    // 2.75–3 P/m². There the test guards only against them getting worse; elsewhere it asserts the band.
+    // (Before the stepping space the high end was up to 21 % above the band from 2.5 to 3.25 P/m².)
     if (rho <= 1.0) {
       EXPECT_GT(speed, 0.8 * band->v10) << "rho " << rho;
-    } else if (rho >= 2.5 && rho <= 3.25) {
-      EXPECT_LT(speed, 1.3 * band->v90) << "rho " << rho;
+    } else if (rho == 2.75 || rho == 3.0) {
+      EXPECT_LT(speed, 1.05 * band->v90) << "rho " << rho;
       EXPECT_GT(speed, band->v10) << "rho " << rho;
     } else {
       EXPECT_GE(speed, band->v10) << "rho " << rho;
@@ -82,12 +75,13 @@ TEST(SimFundamentalDiagram, PeriodicCorridorLoneWalkerKeepsFreeSpeed) {
   EXPECT_EQ(f.slowest_v0, 1.34);
 }
 
-// verify's rimea-16 rings (docs/verification.md): with the model's noise, a file of discs (R 0.20–0.25
-// m) stays one file in a 0.55 m corridor but staggers into two in the experiments' 0.8 m, where two
-// centres fit side by side 0.4 m apart; staggered, it carries more speed at the same line density.
+// verify's rimea-16 rings (docs/verification.md): with the model's noise, a file of discs (R 0.185–0.235
+// m) stays one file in a corridor 2·R_max + 0.05 m wide (verify's ring) but staggers into two in the
+// experiments' 0.8 m, where two centres fit side by side; staggered, it carries more speed at the same
+// line density.
 TEST(SimFundamentalDiagram, OneFileNeedsANarrowRing) {
   PeriodicCorridor narrow;
-  narrow.length_m = 30.0, narrow.width_m = 0.55;
+  narrow.length_m = 30.0, narrow.width_m = 2.0 * narrow.radius_max + 0.05;
   PeriodicCorridor wide = narrow;
   wide.width_m = 0.8;
   const FdPoint n = periodic_fd(1.5 / narrow.width_m, 1, SocialForceParams{}, narrow);
@@ -131,10 +125,12 @@ TEST(SimFundamentalDiagram, LineSamplesTileTheRing) {
 // "Open problems"): everyone at v0 = 1.34 m/s, R = 0.225 m, spacing d, no noise. In the steady state
 // y = v_β − v_α = 0, so elliptical II reduces to A_mean·exp(−k·d/B_mean) from each of the k = 1..4
 // neighbours in front (the 8 nearest are 4 in front and 4 behind), and the circular term pushes back
-// with w = 1 from the front and forward with w = λ from behind:
-//   v = v0 − τ·Σ_k [(1 − λ)·A_iso·exp((2R − k·d)/B_iso) + A_mean·exp(−k·d/B_mean)].
-// The simulation must reproduce it: this checks that the implemented pair terms are the documented
-// ones (the drag of the mean term included), independently of any fitted number.
+// with w = 1 from the front, where the stepping space c·v widens the gap it sees, and forward with w = λ
+// from behind, where it does not (α walks away from those):
+//   v = v0 − τ·Σ_k [A_iso·(exp((2R + c·v − k·d)/B_iso) − λ·exp((2R − k·d)/B_iso)) + A_mean·exp(−k·d/B_mean)],
+// solved for v by bisection (the right side falls as v rises). The simulation must reproduce it: this
+// checks that the implemented pair terms are the documented ones (the drag of the mean term included)
+// and the stepping space as specified, independently of any fitted number.
 TEST(SimFundamentalDiagram, SingleFileMatchesStationaryRelation) {
   SocialForceParams params;
   params.noise = 0.0;
@@ -143,11 +139,20 @@ TEST(SimFundamentalDiagram, SingleFileMatchesStationaryRelation) {
   c.v0_sd = 0.0;
   c.radius_min = c.radius_max = 0.225;
   const auto stationary = [&](double d) {
-    double loss = 0.0;
-    for (int k = 1; k <= params.neighbours / 2 && k * d <= params.search_radius; ++k)
-      loss += (1.0 - params.lambda) * params.a_iso * std::exp((2.0 * 0.225 - k * d) / params.b_iso) +
-              params.a_mean * std::exp(-k * d / params.b_mean);
-    return c.v0_mean - params.tau_s * loss;
+    const auto rhs = [&](double v) {
+      double loss = 0.0;
+      for (int k = 1; k <= params.neighbours / 2 && k * d <= params.search_radius; ++k)
+        loss += params.a_iso * (std::exp((2.0 * 0.225 + params.stepping_space_s * v - k * d) / params.b_iso) -
+                                params.lambda * std::exp((2.0 * 0.225 - k * d) / params.b_iso)) +
+                params.a_mean * std::exp(-k * d / params.b_mean);
+      return c.v0_mean - params.tau_s * loss;
+    };
+    double lo = 0.0, hi = c.v0_mean;  // v − rhs(v) rises from ≤ 0 at v = 0 to ≥ 0 at v0
+    for (int i = 0; i < 100; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (mid - rhs(mid) > 0.0 ? hi : lo) = mid;
+    }
+    return 0.5 * (lo + hi);
   };
   // 0.8 P/m is left out: there 4·d = 5 m lies exactly at the search radius.
   for (double per_m : {0.5, 0.75, 1.0, 1.25, 1.5}) {

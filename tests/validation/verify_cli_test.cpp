@@ -61,11 +61,11 @@ TEST(VerifyCli, QuickRunReportsEveryTestConsistently) {
   std::set<std::string> expected = {"bottleneck"};
   for (int k = 1; k <= 16; ++k) expected.insert("rimea-" + std::to_string(k));
   for (int k = 1; k <= 11; ++k) expected.insert("imo-" + std::to_string(k));
-  // No test fails but the known ones: rimea-4 and rimea-16 are the fundamental diagram's documented
-  // deviations (+33 % at 3 P/m²; a file led by its slowest walkers at 0.5-0.7 P/m; docs/simulation.md,
-  // "Open problems", and docs/verification.md). A model change that fails any other guideline test must not land
-  // unnoticed; either of them passing would be welcome.
-  const std::set<std::string> known_failures = {"rimea-4", "rimea-16"};
+  // No test fails but the known one: rimea-16, the single file's documented deviation below 0.8 P/m (a
+  // file led by its slowest walkers and dragged by the mean term; docs/simulation.md, "Open problems",
+  // and docs/verification.md). rimea-4 passes since the stepping space. A model change that fails any
+  // other guideline test must not land unnoticed; rimea-16 passing would be welcome.
+  const std::set<std::string> known_failures = {"rimea-16"};
   std::set<std::string> seen;
   int failed = 0, passed = 0;
   std::size_t figures = 0;
