@@ -8,6 +8,7 @@
 //  * slow walkers still discharge: everyone at v0 = 0.75 m/s through a 1 m door ≥ 0.7 P/s;
 //  * RiMEA test 12 layout: the 1 m corridor carries ≥ 1.1 P/s (IMO's design value 1.3 P/(m·s) for
 //    corridors, less the IMO mix's slower free speeds), and the exit after it forms no second jam;
+//    with everyone at one speed, the exit's flow within 5 % of the corridor's;
 //  * two measured bottlenecks in their own walls (verify/bottleneck_experiment.hpp): a 0.5 m entrance
 //    gate within 15 % of its experiment; a 3 m wide gap, 37 % below its experiment, a known deviation.
 #include <algorithm>
@@ -105,14 +106,19 @@ TEST(SimBottleneck, SlowWalkersStillDischarge) {
 // the last third's mean transit ratio exceeds the middle third's by at most 15 % in every seed; a
 // 0.5 m exit, which does jam, exceeds it on average. The corridor's flow is asserted (≥ 1.1 P/s on
 // average, no seed below 1.0); the exit's is printed: docs/simulation.md reports it against the
-// issue's "within 5 % of the corridor" (not met, and why).
+// issue's "within 5 % of the corridor" (not met with the IMO mix, and why). With everyone at one speed
+// the arrivals do not spread over the second room, and there the 5 % is asserted.
 struct Rimea12 {
   OverSeeds corridor, exit;
   OverSeeds transit_growth;  // late third's over middle third's mean transit ratio
 };
 
-Rimea12 run_rimea12(double exit_w) {
-  const Scenario sc = test::rimea12_layout(150, exit_w);
+Rimea12 run_rimea12(double exit_w, double one_speed = 0.0) {
+  Scenario sc = test::rimea12_layout(150, exit_w);
+  if (one_speed > 0.0) {
+    test::add_fixed_speed_type(sc, "fixed", one_speed);
+    sc.demand[0].mix = {{"fixed", 1.0}};
+  }
   const World world = build_world(sc);
   Rimea12 out;
   for (int seed = 1; seed <= kSeeds; ++seed) {
@@ -127,9 +133,9 @@ Rimea12 run_rimea12(double exit_w) {
     out.exit.add(test::line_flow(r, 1));
     out.transit_growth.add(test::late_over_middle_transit(r));
   }
-  std::printf("RiMEA 12, exit %.1f m: corridor %.3f P/s (seeds %.3f-%.3f), exit %.3f P/s (seeds %.3f-%.3f); "
+  std::printf("RiMEA 12, exit %.1f m%s: corridor %.3f P/s (seeds %.3f-%.3f), exit %.3f P/s (seeds %.3f-%.3f); "
               "late/middle transit ratio %.3f (seeds %.3f-%.3f)\n",
-              exit_w, out.corridor.mean, out.corridor.lo, out.corridor.hi, out.exit.mean, out.exit.lo, out.exit.hi,
+              exit_w, one_speed > 0.0 ? ", everyone at one speed" : "", out.corridor.mean, out.corridor.lo, out.corridor.hi, out.exit.mean, out.exit.lo, out.exit.hi,
               out.transit_growth.mean, out.transit_growth.lo, out.transit_growth.hi);
   return out;
 }
@@ -141,6 +147,14 @@ TEST(SimBottleneck, Rimea12CorridorCarriesItsCapacityAndNoSecondJamAtTheExit) {
   EXPECT_LE(one_metre.transit_growth.hi, 1.15);
   // The criterion sees a real second jam: a 0.5 m exit behind the 1 m corridor trips it (seed mean).
   EXPECT_GT(run_rimea12(0.5).transit_growth.mean, 1.15);
+}
+
+// The issue's "exit within 5 % of the corridor", where it measures a jam and not the speed spread:
+// everyone at 1.1 m/s (the IMO mix's mean free speed, about), 10 seeds, seed means.
+TEST(SimBottleneck, Rimea12ExitWithinFivePercentOfTheCorridorAtOneSpeed) {
+  const Rimea12 one_speed = run_rimea12(1.0, 1.1);
+  EXPECT_GE(one_speed.exit.mean, 0.95 * one_speed.corridor.mean);
+  EXPECT_LE(one_speed.transit_growth.hi, 1.15);
 }
 
 // The two bottlenecks PedPy ships with their walls (docs/simulation.md, "Against two measured
