@@ -160,6 +160,11 @@ Scenario measured_bottleneck(const BottleneckExperiment& run, std::vector<TypeSh
                              : entrance_gate(run.persons, std::move(mix), name);
 }
 
+AreaMeter measured_bottleneck_gap(const BottleneckExperiment& run) {
+  return run.run == "ao-300" ? AreaMeter({{-0.6, -0.5}, {2.4, 0.5}}, run.width_m * 1.0, 5.0, 40.0, {0.0, 1.0})
+                             : AreaMeter({{-0.25, -1.1}, {0.25, -0.15}}, run.width_m * 0.95, 5.0, 50.0, {0.0, -1.0});
+}
+
 Scenario four_exit_room(int count, bool close_north, const std::string& name) {
   Scenario s = base(name, close_north ? "Room 30 m x 20 m, exits of the north wall closed: two 1 m exits (south wall) open."
                                       : "Room 30 m x 20 m with four 1 m exits, two in each long wall.");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scenario/scenario.hpp"
+#include "verify/area_meter.hpp"
 #include "verify/bottleneck_experiment.hpp"
 
 namespace pedroute::verify {
@@ -56,6 +57,10 @@ Scenario entrance_gate(int count, std::vector<TypeShare> mix, const std::string&
 // The layout of a measured bottleneck run (verify/bottleneck_experiment.hpp): wide_bottleneck for
 // "ao-300", entrance_gate for "gate-050", with the run's persons and start density.
 Scenario measured_bottleneck(const BottleneckExperiment& run, std::vector<TypeShare> mix, const std::string& name);
+
+// The stretch of that layout's gap the experiment's density and speed are measured over (its
+// docs/data/bottleneck-experiments.csv header), as a meter in the layout's coordinates.
+AreaMeter measured_bottleneck_gap(const BottleneckExperiment& run);
 
 // RiMEA 9 / IMO 9: room 30 m × 20 m in 0.3 m walls, two 1 m exits in each long wall; with
 // `close_north` the two exits in the north wall are walled up. Destination: a ring outside the room.

@@ -109,14 +109,11 @@ TestResult bottleneck_band(const TestContext& ctx) {
   double widest = widths.back();
   bool first = true;
   for (const BottleneckExperiment& e : bottleneck_experiments()) {
-    const bool wide = e.run == "ao-300";
     const std::string name = fmt::format("bottleneck-{}", e.run);
     const World world = ctx.scenario(name, measured_bottleneck(e, {{"weidmann", 1.0}}, name), r.scenarios);
     double flow = 0.0, density = 0.0, speed = 0.0;
     for (int seed = 1; seed <= seeds; ++seed) {
-      // The stretch of the gap the experiment's density and speed are measured over (its docs/data header).
-      AreaMeter gap = wide ? AreaMeter({{-0.6, -0.5}, {2.4, 0.5}}, e.width_m * 1.0, 5.0, 40.0, {0.0, 1.0})
-                           : AreaMeter({{-0.25, -1.1}, {0.25, -0.15}}, e.width_m * 0.95, 5.0, 50.0, {0.0, -1.0});
+      AreaMeter gap = measured_bottleneck_gap(e);
       const RunResult run = ctx.run(world, static_cast<std::uint64_t>(seed), &gap);
       flow += steady_flow(first_crossing_times(run.lines[0])) / seeds;
       density += gap.density() / seeds, speed += gap.speed() / seeds;
