@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "geometry/geometry.hpp"
+#include "study/tail_diagnostics.hpp"
 #include "verify/figures.hpp"
 #include "verify/layouts.hpp"
 #include "verify/recorder.hpp"
@@ -36,6 +37,7 @@ TestResult rimea_12_bottlenecks(const TestContext& ctx) {
   const std::vector<CountingLine>& lines = world.input.geometry.lines;
   const double free_length = lines[1].segment.a.x - lines[0].segment.a.x;  // both lines run across the x axis
   double j_corridor = 0.0, j_exit = 0.0, j_dispersed = 0.0, worst_delay = 0.0, worst_flow_ratio = INFINITY;
+  double sorting = 0.0, first_v0 = 0.0, last_v0 = 0.0;  // who leaves the first room first (a diagnostic)
   PathRecorder paths(10);
   std::vector<int> groups;
   for (int seed = 1; seed <= seeds; ++seed) {
@@ -50,6 +52,18 @@ TestResult rimea_12_bottlenecks(const TestContext& ctx) {
     const double delay = late_over_middle_transit(run, 0, 1, free_length);
     worst_delay = std::isnan(delay) ? INFINITY : std::max(worst_delay, delay);
     if (seed == 1) groups = groups_of(run);
+    // The first room sorts its crowd by free speed: the order of the corridor's crossings against v0, and
+    // the mean v0 of the first and the last fifth through. Slow walkers last lengthen the exit's window.
+    const std::vector<double> through = first_crossing_by_pedestrian(run.lines[0], run.pedestrians.size());
+    std::vector<double> v0(run.pedestrians.size());
+    std::ranges::transform(run.pedestrians, v0.begin(), &PedestrianRecord::v0);
+    sorting += spearman(v0, through) / seeds;
+    std::vector<std::size_t> order(v0.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::ranges::sort(order, {}, [&](std::size_t k) { return through[k]; });
+    const std::size_t fifth = order.size() / 5;
+    for (std::size_t k = 0; k < fifth; ++k)
+      first_v0 += v0[order[k]] / static_cast<double>(fifth * seeds), last_v0 += v0[order[order.size() - 1 - k]] / static_cast<double>(fifth * seeds);
   }
   r.notes.push_back(fmt::format("steady flow (10th-90th percentile crossing): corridor {:.3f} P/s, exit {:.3f} P/s "
                                 "({:+.1f} %; the exit's window also holds the spread of free speeds over the second "
@@ -59,6 +73,11 @@ TestResult rimea_12_bottlenecks(const TestContext& ctx) {
                                 "walker's own free speed (the median transit ratio for everyone): {:.3f} P/s; measured "
                                 "{:.3f} P/s ({:+.1f} %)",
                                 j_dispersed, j_exit, 100.0 * (j_exit / j_dispersed - 1.0)));
+  r.notes.push_back(fmt::format("diagnostic: the first room sorts its crowd by free speed. Spearman rho between v0 and the "
+                                "time through the corridor {:.2f}; the first fifth through walks at {:.2f} m/s, the last "
+                                "fifth at {:.2f} m/s. So the exit's transit grows along the crowd although each walker's "
+                                "over its own free transit does not (the transit check), and its window lengthens",
+                                sorting, first_v0, last_v0));
   r.checks.push_back(make_check("late / middle third's transit to the exit (worst seed)", worst_delay, -INFINITY, 1.15, ""));
   r.checks.push_back(make_check("exit flow over its no-queue prediction (worst seed)", worst_flow_ratio, 0.95, INFINITY, ""));
   render_paths(ctx.figure_path("rimea-12.png"), world.input.geometry, paths.paths(), groups, "rimea-12: paths (seed 1)");

@@ -61,11 +61,8 @@ TEST(VerifyCli, QuickRunReportsEveryTestConsistently) {
   std::set<std::string> expected = {"bottleneck"};
   for (int k = 1; k <= 16; ++k) expected.insert("rimea-" + std::to_string(k));
   for (int k = 1; k <= 11; ++k) expected.insert("imo-" + std::to_string(k));
-  // No test fails but the known one: rimea-16, the single file's documented deviation from 1.0 P/m up (the
-  // model's file does not slow down enough with density, whatever the free speeds; docs/verification.md
-  // and docs/simulation.md, "Open problems"). rimea-4 passes since the stepping space. A model change that fails any
-  // other guideline test must not land unnoticed; rimea-16 passing would be welcome.
-  const std::set<std::string> known_failures = {"rimea-16"};
+  // No test fails: a model change that fails any guideline test must not land unnoticed. rimea-16, the
+  // last to fail, passes since it runs 10 seeds (docs/verification.md, rimea-16).
   std::set<std::string> seen;
   int failed = 0, passed = 0;
   std::size_t figures = 0;
@@ -92,9 +89,7 @@ TEST(VerifyCli, QuickRunReportsEveryTestConsistently) {
     }
     EXPECT_EQ(verdict, all ? "pass" : "fail") << id;
     (all ? passed : failed) += 1;
-    if (!all) {
-      EXPECT_TRUE(known_failures.contains(id)) << "fails: " << id;
-    }
+    EXPECT_TRUE(all) << "fails: " << id;
     // rimea-4 judges the band at every set density (quick: 0.5, 1, 2, 3 P/m²), also where the measured
     // density scatters above the set one (3.07 for a set 3 once fell out of a bound on the measured value).
     if (id == "rimea-4") {
@@ -103,11 +98,12 @@ TEST(VerifyCli, QuickRunReportsEveryTestConsistently) {
       EXPECT_EQ(judged, 4);
     }
     // rimea-16 judges the band's bins by the walkers' own line densities; those spread round each ring's
-    // N/L, so the bins of the quick rings (0.5, 1.1, 1.5, 1.9 P/m) are judged, and 0.4-2.0 P/m between them.
+    // N/L (0.27-2.07 P/m), so every bin from the free end to past the densest ring is judged.
     if (id == "rimea-16") {
       std::set<std::string> judged;
       for (const json& c : t["checks"]) judged.insert(c["what"].get<std::string>());
-      for (const char* bin : {"0.4-0.6", "0.6-0.8", "0.8-1.0", "1.0-1.2", "1.2-1.4", "1.4-1.6", "1.6-1.8", "1.8-2.0"})
+      for (const char* bin : {"0.0-0.2", "0.2-0.4", "0.4-0.6", "0.6-0.8", "0.8-1.0", "1.0-1.2", "1.2-1.4", "1.4-1.6", "1.6-1.8",
+                              "1.8-2.0", "2.0-2.2", "2.2-2.4"})
         EXPECT_TRUE(judged.contains(fmt::format("median speed, line density {} P/m", bin))) << bin;
     }
     EXPECT_FALSE(t["figures"].empty()) << id;
@@ -124,6 +120,7 @@ TEST(VerifyCli, QuickRunReportsEveryTestConsistently) {
   EXPECT_EQ(seen, expected);
   EXPECT_EQ(results["failed"].get<int>(), failed);
   EXPECT_EQ(results["passed"].get<int>(), passed);
+  EXPECT_EQ(failed, 0);
   EXPECT_EQ(status, failed > 0 ? 1 : 0);
 
   // report.html is self-contained: one embedded PNG per figure reference, no links to figure files.
