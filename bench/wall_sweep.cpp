@@ -7,7 +7,9 @@
 //              [use_mean=1 (diagnostics only)] [tau= a_iso= b_iso= lambda= a_mean= b_mean= vd= (the
 //              documented reference parameters: diagnostics only, never calibrated)] [search_radius=] [wall_penalty=0|1] [wall_penalty_range=]
 //              [wall_penalty_min_speed=] [wall_penalty_in_narrow_passages=0|1] [dt=] [rimea12_v0= (>0: everyone at that speed)] [seeds=3]
-//              [layouts=imo,weidmann,rimea12,slow]
+//              [noise=] [vmax=] [layouts=imo,weidmann,rimea12,slow (also: rimea12-sorting)]
+// Layout rimea12-sorting (not in the default list): how RiMEA 12's first room sorts the crowd by free
+// speed, Spearman ρ(v0, first corridor crossing) (docs/verification.md, rimea-12).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +21,7 @@
 
 #include "../tests/support/sim_test_scenarios.hpp"
 #include "sim/simulation.hpp"
+#include "study/tail_diagnostics.hpp"
 
 namespace pedroute {
 namespace {
@@ -47,6 +50,8 @@ struct Settings {
                                         {"b_mean", str(SocialForceParams{}.b_mean)},
                                         {"vd", str(SocialForceParams{}.vd_s)},
                                         {"search_radius", str(SocialForceParams{}.search_radius)},
+                                        {"noise", str(SocialForceParams{}.noise)},
+                                        {"vmax", str(SocialForceParams{}.vmax_factor)},
                                         {"r_min", str(PedestrianType{}.radius_min)},
                                         {"r_max", str(PedestrianType{}.radius_max)},
                                         {"wall_penalty", GridSettings{}.wall_penalty ? "1" : "0"},
@@ -70,6 +75,7 @@ void apply(const Settings& s, Scenario& sc) {
     p.tau_s = s.num("tau"), p.a_iso = s.num("a_iso"), p.b_iso = s.num("b_iso"), p.lambda = s.num("lambda");
     p.a_mean = s.num("a_mean"), p.b_mean = s.num("b_mean"), p.vd_s = s.num("vd");
     p.search_radius = s.num("search_radius");
+    p.noise = s.num("noise"), p.vmax_factor = s.num("vmax");
     p.stepping_space_s = s.num("stepping_space");
     p.stepping_space_lane_m = s.num("stepping_lane");
   };
@@ -86,7 +92,7 @@ void apply(const Settings& s, Scenario& sc) {
 }
 
 struct Stats {
-  double mean = 0, lo = 1e9, hi = 0;
+  double mean = 0, lo = 1e9, hi = -1e9;
 };
 
 // One value per run, mean/min/max over the seeds.
@@ -150,6 +156,13 @@ int main(int argc, char** argv) {
       row(s, "rimea12-exit", 1.0, "P/s", run(s, sc, 1, 1.0));
       row(s, "rimea12-late/middle-transit", 1.0, "ratio",
           run(s, sc, [](const RunResult& r) { return test::late_over_middle_transit(r); }));
+
+    } else if (l == "rimea12-sorting") {
+      row(s, "rimea12-sorting", 1.0, "rho(v0, corridor order)", run(s, test::rimea12_layout(150), [](const RunResult& r) {
+            std::vector<double> v0;
+            for (const PedestrianRecord& p : r.pedestrians) v0.push_back(p.v0);
+            return spearman(v0, first_crossing_by_pedestrian(r.lines[0], r.pedestrians.size()));
+          }));
     } else if (l == "slow") {
       Scenario sc = test::room_with_door(10.0, 8.0, 1.0, 150);
       test::add_fixed_speed_type(sc, "v0.75", 0.75);
