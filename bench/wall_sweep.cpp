@@ -156,13 +156,8 @@ int main(int argc, char** argv) {
       row(s, "rimea12-exit", 1.0, "P/s", run(s, sc, 1, 1.0));
       row(s, "rimea12-late/middle-transit", 1.0, "ratio",
           run(s, sc, [](const RunResult& r) { return test::late_over_middle_transit(r); }));
-
     } else if (l == "rimea12-sorting") {
-      row(s, "rimea12-sorting", 1.0, "rho(v0, corridor order)", run(s, test::rimea12_layout(150), [](const RunResult& r) {
-            std::vector<double> v0;
-            for (const PedestrianRecord& p : r.pedestrians) v0.push_back(p.v0);
-            return spearman(v0, first_crossing_by_pedestrian(r.lines[0], r.pedestrians.size()));
-          }));
+      row(s, "rimea12-sorting", 1.0, "rho(v0, corridor order)", run(s, test::rimea12_layout(150), [](const RunResult& r) { return speed_sorting(r, 0).rho; }));
     } else if (l == "slow") {
       Scenario sc = test::room_with_door(10.0, 8.0, 1.0, 150);
       test::add_fixed_speed_type(sc, "v0.75", 0.75);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 #include "sim/line_flow.hpp"
 
@@ -59,6 +60,25 @@ TailDiagnostics tail_diagnostics(const RunResult& result) {
   const double all = std::accumulate(v0.begin(), v0.end(), 0.0) / static_cast<double>(v0.size());
   d.last_decile_speed_ratio = (tail_sum / static_cast<double>(tail)) / all;
   return d;
+}
+
+SpeedSorting speed_sorting(const RunResult& result, std::size_t line) {
+  const std::vector<double> crossing = first_crossing_by_pedestrian(result.lines.at(line), result.pedestrians.size());
+  std::vector<std::pair<double, double>> crossed;  // (first crossing, v0), in crossing order
+  for (std::size_t k = 0; k < crossing.size(); ++k)
+    if (!std::isnan(crossing[k])) crossed.emplace_back(crossing[k], result.pedestrians[k].v0);
+  std::ranges::sort(crossed);
+  std::vector<double> t, v0;
+  for (const auto& [time, speed] : crossed) t.push_back(time), v0.push_back(speed);
+  SpeedSorting s;
+  s.rho = spearman(v0, t);
+  const std::size_t fifth = v0.size() / 5;
+  if (fifth == 0) return s.first_fifth_v0 = s.last_fifth_v0 = NAN, s;
+  const auto mean = [&](auto first) {
+    return std::accumulate(first, first + static_cast<std::ptrdiff_t>(fifth), 0.0) / static_cast<double>(fifth);
+  };
+  s.first_fifth_v0 = mean(v0.begin()), s.last_fifth_v0 = mean(v0.rbegin());
+  return s;
 }
 
 std::vector<DoorDischarge> door_discharge(const RunResult& result) {

@@ -23,6 +23,15 @@ struct TailDiagnostics {
 };
 TailDiagnostics tail_diagnostics(const RunResult& result);
 
+// How a crowd reached counting line `line` in order of free speed (RiMEA 12's first room sorts its crowd
+// this way: docs/verification.md, rimea-12): over the pedestrians who crossed it forward, Spearman ρ
+// between v0 and the first crossing (−1: strictly the fastest first), and the mean v0 of the first and the
+// last fifth to cross (NaN with fewer than 5).
+struct SpeedSorting {
+  double rho = 0.0, first_fifth_v0 = 0.0, last_fifth_v0 = 0.0;
+};
+SpeedSorting speed_sorting(const RunResult& result, std::size_t line);
+
 struct DoorDischarge {
   std::string line;
   int crossings = 0;             // crossings in the direction most crossed

@@ -37,7 +37,9 @@ TestResult rimea_12_bottlenecks(const TestContext& ctx) {
   const std::vector<CountingLine>& lines = world.input.geometry.lines;
   const double free_length = lines[1].segment.a.x - lines[0].segment.a.x;  // both lines run across the x axis
   double j_corridor = 0.0, j_exit = 0.0, j_dispersed = 0.0, worst_delay = 0.0, worst_flow_ratio = INFINITY;
-  double sorting = 0.0, first_v0 = 0.0, last_v0 = 0.0;  // who leaves the first room first (a diagnostic)
+  // A diagnostic: the first room sorts its crowd by free speed, and the slow walkers last lengthen the
+  // exit's window (docs/verification.md, rimea-12).
+  double sorting = 0.0, first_v0 = 0.0, last_v0 = 0.0;
   PathRecorder paths(10);
   std::vector<int> groups;
   for (int seed = 1; seed <= seeds; ++seed) {
@@ -52,18 +54,8 @@ TestResult rimea_12_bottlenecks(const TestContext& ctx) {
     const double delay = late_over_middle_transit(run, 0, 1, free_length);
     worst_delay = std::isnan(delay) ? INFINITY : std::max(worst_delay, delay);
     if (seed == 1) groups = groups_of(run);
-    // The first room sorts its crowd by free speed: the order of the corridor's crossings against v0, and
-    // the mean v0 of the first and the last fifth through. Slow walkers last lengthen the exit's window.
-    const std::vector<double> through = first_crossing_by_pedestrian(run.lines[0], run.pedestrians.size());
-    std::vector<double> v0(run.pedestrians.size());
-    std::ranges::transform(run.pedestrians, v0.begin(), &PedestrianRecord::v0);
-    sorting += spearman(v0, through) / seeds;
-    std::vector<std::size_t> order(v0.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    std::ranges::sort(order, {}, [&](std::size_t k) { return through[k]; });
-    const std::size_t fifth = order.size() / 5;
-    for (std::size_t k = 0; k < fifth; ++k)
-      first_v0 += v0[order[k]] / static_cast<double>(fifth * seeds), last_v0 += v0[order[order.size() - 1 - k]] / static_cast<double>(fifth * seeds);
+    const SpeedSorting sorted = speed_sorting(run, 0);
+    sorting += sorted.rho / seeds, first_v0 += sorted.first_fifth_v0 / seeds, last_v0 += sorted.last_fifth_v0 / seeds;
   }
   r.notes.push_back(fmt::format("steady flow (10th-90th percentile crossing): corridor {:.3f} P/s, exit {:.3f} P/s "
                                 "({:+.1f} %; the exit's window also holds the spread of free speeds over the second "

@@ -1,5 +1,5 @@
-// Tail diagnostics: Spearman's ρ against hand-computed values, and the speed/arrival diagnostics and
-// door discharge on hand-made run results.
+// Tail diagnostics: Spearman's ρ against hand-computed values, and the speed/arrival diagnostics, the
+// sorting by speed at a line and door discharge on hand-made run results.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -42,6 +42,30 @@ TEST(TailDiagnostics, SlowestLastGivesMinusOneAndALowSpeedRatio) {
   EXPECT_DOUBLE_EQ(d.speed_arrival_correlation, -1.0);
   // Last 10 % = the two slowest, v0 0.60 and 0.55; mean of all 20 = 1.025.
   EXPECT_NEAR(d.last_decile_speed_ratio, 0.575 / 1.025, 1e-12);
+}
+
+TEST(SpeedSorting, FastestFirstGivesMinusOneAndItsFifthsMeans) {
+  // 10 pedestrians; pedestrian k (v0 1.0 + 0.1 k) first crosses at 20 − k s, so the fastest cross first.
+  // Pedestrian 3 is pushed back across the line and forward again later: its first crossing counts.
+  // Pedestrian 10 never crosses: ignored.
+  RunResult r;
+  LineCounts line;
+  for (int k = 0; k < 11; ++k) {
+    PedestrianRecord p;
+    p.id = k, p.v0 = 1.0 + 0.1 * k;
+    r.pedestrians.push_back(p);
+    if (k < 10) line.crossings.push_back({20.0 - k, k, +1});
+  }
+  line.crossings.push_back({17.5, 3, -1});
+  line.crossings.push_back({18.5, 3, +1});
+  r.lines.push_back(line);
+  const SpeedSorting s = speed_sorting(r, 0);
+  EXPECT_DOUBLE_EQ(s.rho, -1.0);
+  EXPECT_NEAR(s.first_fifth_v0, 0.5 * (1.9 + 1.8), 1e-12);  // the first two across
+  EXPECT_NEAR(s.last_fifth_v0, 0.5 * (1.0 + 1.1), 1e-12);   // the last two
+  // Fewer than 5 across: ρ as far as it goes, the fifths undefined.
+  r.lines[0].crossings.resize(4);
+  EXPECT_TRUE(std::isnan(speed_sorting(r, 0).first_fifth_v0));
 }
 
 TEST(DoorDischarge, ConstantHeadwayGivesItsFlowAndIgnoresBackwardCrossings) {

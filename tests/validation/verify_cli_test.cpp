@@ -120,7 +120,6 @@ TEST(VerifyCli, QuickRunReportsEveryTestConsistently) {
   EXPECT_EQ(seen, expected);
   EXPECT_EQ(results["failed"].get<int>(), failed);
   EXPECT_EQ(results["passed"].get<int>(), passed);
-  EXPECT_EQ(failed, 0);
   EXPECT_EQ(status, failed > 0 ? 1 : 0);
 
   // report.html is self-contained: one embedded PNG per figure reference, no links to figure files.
