@@ -2,6 +2,9 @@
 // format.
 #pragma once
 
+#include <initializer_list>
+#include <vector>
+
 #include "model/agents_view.hpp"
 
 namespace pedroute {
@@ -13,6 +16,24 @@ class FrameSink {
   virtual ~FrameSink() = default;
   virtual bool wants(long step) const = 0;
   virtual void write(const AgentsView& agents) = 0;
+};
+
+// Several sinks on one run: each gets the frames it wants.
+class FrameSinks final : public FrameSink {
+ public:
+  FrameSinks(std::initializer_list<FrameSink*> sinks) : sinks_(sinks) {}
+  bool wants(long step) const override {
+    for (const FrameSink* s : sinks_)
+      if (s->wants(step)) return true;
+    return false;
+  }
+  void write(const AgentsView& agents) override {
+    for (FrameSink* s : sinks_)
+      if (s->wants(agents.frame)) s->write(agents);
+  }
+
+ private:
+  std::vector<FrameSink*> sinks_;
 };
 
 }  // namespace pedroute

@@ -10,6 +10,7 @@
 #include "verify/figures.hpp"
 #include "verify/layouts.hpp"
 #include "verify/recorder.hpp"
+#include "verify/start_positions.hpp"
 #include "verify/statistics.hpp"
 #include "verify/tests.hpp"
 
@@ -111,12 +112,18 @@ TestResult bottleneck_band(const TestContext& ctx) {
   for (const BottleneckExperiment& e : bottleneck_experiments()) {
     const std::string name = fmt::format("bottleneck-{}", e.run);
     const World world = ctx.scenario(name, measured_bottleneck(e, {{"weidmann", 1.0}}, name), r.scenarios);
-    double flow = 0.0, density = 0.0, speed = 0.0;
+    double flow = 0.0, density = 0.0, speed = 0.0, order = 0.0, order_v0 = 0.0;
+    const Segment& gap_line = world.input.geometry.lines[0].segment;
+    const Vec2 gap_centre = 0.5 * (gap_line.a + gap_line.b);
     for (int seed = 1; seed <= seeds; ++seed) {
       AreaMeter gap = measured_bottleneck_gap(e);
-      const RunResult run = ctx.run(world, static_cast<std::uint64_t>(seed), &gap);
+      StartPositions start;
+      FrameSinks sinks{&gap, &start};
+      const RunResult run = ctx.run(world, static_cast<std::uint64_t>(seed), &sinks);
       flow += steady_flow(first_crossing_times(run.lines[0])) / seeds;
       density += gap.density() / seeds, speed += gap.speed() / seeds;
+      const OrderKept kept = order_kept(run, 0, start.by_id(), e.waiting_area, gap_centre);
+      order += kept.rho / seeds, order_v0 += kept.with_v0 / seeds;
     }
     r.notes.push_back(fmt::format(
         "not judged, measured bottleneck {} ({} persons, gap {:.2f} m wide and {:.2f} m long, start {:.1f} P/m2; "
@@ -124,6 +131,11 @@ TestResult bottleneck_band(const TestContext& ctx) {
         "{:.3f} ({:+.0f} %); in the gap {:.2f} P/m2 at {:.2f} m/s against {:.2f} P/m2 at {:.2f} m/s",
         e.run, e.persons, e.width_m, e.length_m, e.start_density_p_per_m2, flow / e.width_m, e.specific_flow_p_per_ms,
         100.0 * (flow / e.flow_p_per_s - 1.0), density, speed, e.density_in_bottleneck_p_per_m2, e.speed_in_bottleneck_m_per_s));
+    r.notes.push_back(fmt::format(
+        "not judged, the order kept through {}: Spearman rho between the start distance from the gap and the first "
+        "crossing, over those who start in the experiment's waiting area: model {:.2f} against the experiment's {:.2f} "
+        "(1: the nearest first); the model's order follows the free speed instead (rho with v0 {:.2f})",
+        e.run, order, e.order_rho, order_v0));
     // Points, not curves (each run is its own layout); the legend names the first of each kind.
     series.push_back({first ? "Weidmann, measured bottlenecks' walls (model)" : "", {e.width_m}, {flow / e.width_m}, false, 1});
     series.push_back({first ? "measured bottlenecks (experiments)" : "", {e.width_m}, {e.specific_flow_p_per_ms}, false, 2});

@@ -14,6 +14,7 @@
 #include "verify/corridor_band.hpp"
 #include "verify/recorder.hpp"
 #include "verify/single_file_band.hpp"
+#include "verify/start_positions.hpp"
 #include "verify/statistics.hpp"
 #include "verify/verdict.hpp"
 
@@ -128,7 +129,7 @@ TEST(VerifyBottleneckExperiment, IsTheDataFileAndConsistent) {
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const BottleneckExperiment& e = runs[k];
     const std::vector<double>& v = rows[k].second;
-    ASSERT_EQ(v.size(), 8u);
+    ASSERT_EQ(v.size(), 13u);
     EXPECT_EQ(e.run, rows[k].first);
     EXPECT_EQ(e.persons, static_cast<int>(v[0]));
     EXPECT_DOUBLE_EQ(e.width_m, v[1]);
@@ -138,10 +139,62 @@ TEST(VerifyBottleneckExperiment, IsTheDataFileAndConsistent) {
     EXPECT_DOUBLE_EQ(e.density_in_bottleneck_p_per_m2, v[5]);
     EXPECT_DOUBLE_EQ(e.speed_in_bottleneck_m_per_s, v[6]);
     EXPECT_DOUBLE_EQ(e.start_density_p_per_m2, v[7]);
+    EXPECT_DOUBLE_EQ(e.waiting_area.min.x, v[8]);
+    EXPECT_DOUBLE_EQ(e.waiting_area.max.x, v[9]);
+    EXPECT_DOUBLE_EQ(e.waiting_area.min.y, v[10]);
+    EXPECT_DOUBLE_EQ(e.waiting_area.max.y, v[11]);
+    EXPECT_DOUBLE_EQ(e.order_rho, v[12]);
+    EXPECT_GT(e.order_rho, 0.0);  // a crowd at a bottleneck passes roughly nearest first
+    EXPECT_LE(e.order_rho, 1.0);
     EXPECT_NEAR(e.specific_flow_p_per_ms, e.flow_p_per_s / e.width_m, 1e-3) << e.run;
     EXPECT_NEAR(e.density_in_bottleneck_p_per_m2 * e.speed_in_bottleneck_m_per_s * e.width_m, e.flow_p_per_s,
                 0.05 * e.flow_p_per_s) << e.run;
   }
+}
+
+// The order kept through a bottleneck: 6 pedestrians start at 1 ... 6 m from the gap, in the waiting area
+// (y > 0) but for the last, and cross nearest first except the two at 3 and 4 m, who swap; the one at 5 m
+// never crosses. Over the 4 who count, ranks (1, 2, 3, 4) against (1, 2, 4, 3): ρ = 1 − 6·2/(4·15) = 0.8.
+TEST(VerifyBottleneckExperiment, OrderKeptIsTheRankCorrelationOfStartDistanceAndCrossing) {
+  RunResult run;
+  std::vector<Vec2> start;
+  LineCounts line;
+  const double crossing[] = {10.0, 11.0, 13.0, 12.0, NAN, 9.0};
+  for (int k = 0; k < 6; ++k) {
+    PedestrianRecord p;
+    p.id = k, p.v0 = 1.0 + 0.1 * k;
+    run.pedestrians.push_back(p);
+    start.push_back({0.0, k < 5 ? 1.0 + k : -6.0});
+    if (!std::isnan(crossing[k])) line.crossings.push_back({crossing[k], k, +1});
+  }
+  run.lines.push_back(line);
+  const OrderKept kept = order_kept(run, 0, start, Box{{-1.0, 0.0}, {1.0, 10.0}}, {0.0, 0.0});
+  EXPECT_NEAR(kept.rho, 0.8, 1e-12);
+  EXPECT_NEAR(kept.with_v0, 0.8, 1e-12);  // v0 rises with the start distance here
+}
+
+// Several sinks on one run: each gets exactly the frames it asks for.
+TEST(VerifyBottleneckExperiment, FrameSinksGiveEachSinkItsFrames) {
+  StartPositions start;
+  struct Count final : FrameSink {
+    int frames = 0;
+    bool wants(long step) const override { return step % 2 == 1; }
+    void write(const AgentsView&) override { ++frames; }
+  } odd;
+  FrameSinks sinks{&start, &odd};
+  const std::vector<int> ids{1, 0};
+  std::vector<Vec2> pos{{1.0, 2.0}, {3.0, 4.0}};
+  for (long step = 0; step < 5; ++step) {
+    ASSERT_TRUE(sinks.wants(step) == (step == 0 || step % 2 == 1));
+    AgentsView v;
+    v.frame = step, v.id = ids, v.position = pos;
+    if (sinks.wants(step)) sinks.write(v);
+    pos[0].x += 1.0;  // moves after the first frame: the start keeps where it stood
+  }
+  EXPECT_EQ(odd.frames, 2);
+  ASSERT_EQ(start.by_id().size(), 2u);
+  EXPECT_EQ(start.by_id()[1].x, 1.0);
+  EXPECT_EQ(start.by_id()[0].x, 3.0);
 }
 
 TEST(VerifyCorridorBand, BandIsTheDataFileOnTheAreasDensities) {
