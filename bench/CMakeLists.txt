@@ -22,3 +22,8 @@ set_target_properties(wall_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BIN
 add_executable(fd_sweep ${CMAKE_CURRENT_SOURCE_DIR}/fd_sweep.cpp)
 target_link_libraries(fd_sweep PRIVATE pedroute_lib)
 set_target_properties(fd_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# rimea-16's verdict over disjoint seed sets (docs/verification.md, rimea-16).
+add_executable(rimea16_seed_sets ${CMAKE_CURRENT_SOURCE_DIR}/rimea16_seed_sets.cpp)
+target_link_libraries(rimea16_seed_sets PRIVATE pedroute_lib)
+set_target_properties(rimea16_seed_sets PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

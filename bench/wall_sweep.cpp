@@ -157,7 +157,8 @@ int main(int argc, char** argv) {
       row(s, "rimea12-late/middle-transit", 1.0, "ratio",
           run(s, sc, [](const RunResult& r) { return test::late_over_middle_transit(r); }));
     } else if (l == "rimea12-sorting") {
-      row(s, "rimea12-sorting", 1.0, "rho(v0, corridor order)", run(s, test::rimea12_layout(150), [](const RunResult& r) { return speed_sorting(r, 0).rho; }));
+      row(s, "rimea12-sorting", 1.0, "rho(v0, corridor order)",
+          run(s, test::rimea12_layout(150), [](const RunResult& r) { return speed_sorting(r, 0).rho; }));
     } else if (l == "slow") {
       Scenario sc = test::room_with_door(10.0, 8.0, 1.0, 150);
       test::add_fixed_speed_type(sc, "v0.75", 0.75);

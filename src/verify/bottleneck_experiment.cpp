@@ -22,9 +22,7 @@ OrderKept order_kept(const RunResult& run, std::size_t line, const std::vector<V
   std::vector<double> distance, time, v0;
   for (std::size_t k = 0; k < crossing.size() && k < start_by_id.size(); ++k) {
     const Vec2 p = start_by_id[k];
-    const bool waiting = p.x >= waiting_area.min.x && p.x <= waiting_area.max.x && p.y >= waiting_area.min.y &&
-                         p.y <= waiting_area.max.y;  // closed, as the script's test
-    if (!waiting || std::isnan(crossing[k])) continue;
+    if (!contains(waiting_area, p) || std::isnan(crossing[k])) continue;  // closed box, as the script's test
     distance.push_back(norm(p - gap_centre)), time.push_back(crossing[k]), v0.push_back(run.pedestrians[k].v0);
   }
   return {spearman(distance, time), spearman(v0, time)};

@@ -11,23 +11,11 @@
 #include "render/figures.hpp"
 #include "sim/periodic_corridor.hpp"
 #include "verify/single_file_band.hpp"
+#include "verify/single_file_reading.hpp"
 #include "verify/statistics.hpp"
 #include "verify/tests.hpp"
 
 namespace pedroute::verify {
-
-namespace {
-
-const SingleFileBin* bin_of(double line_density) {
-  for (const SingleFileBin& b : single_file_band())
-    if (line_density >= b.rho_min && line_density < b.rho_max) return &b;
-  return nullptr;
-}
-
-// The comparator's smallest number of points for a bin's percentiles (SingleFileComparator's default N).
-constexpr std::size_t kMinSamplesPerBin = 50;
-
-}  // namespace
 
 TestResult rimea_16_single_file(const TestContext& ctx) {
   TestResult r;
@@ -35,36 +23,15 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
   r.guideline = "RiMEA 4.1.1, test 16";
   r.title = "Fundamental diagram of single-file movement";
   // The ring is the experiments' (the CroMa oval, which gives most of the band's points), with their numbers of
-  // walkers, 4 ... 24 (the CroMa runs), filled in at the same step up to what a file of these bodies (2R <= 0.47 m)
-  // holds. The number matters at low density: a file that cannot pass walks at its slowest walker's pace.
-  PeriodicCorridor ring;
-  ring.length_m = single_file_experiment_ring_length_m();
-  // The same rings and seeds in both modes: all of them cost about 3 s. The edge bins hold few independent
-  // walkers per seed (at 0.2-0.4 P/m the leader of a closed-up ring of 8, at 2.8-3.2 P/m compressed
-  // transients), so a verdict on few seeds is a draw: with 3 seeds, 4 of 10 disjoint seed sets failed one
-  // edge bin, each set a different one; with 10 seeds (the minimum for a band), none of 4 sets did.
-  // 20 seeds bring the 3.4-3.6 P/m bin to 50 samples, and it fails (docs/verification.md, rimea-16).
-  const std::vector<int> walkers{4, 8, 12, 16, 20, 24, 28, 31};
-  const int seeds = 10;
-  // The model's parameters and bodies (the defaults, or --model's; verify/context.hpp).
-  const PedestrianType& body = reference_type(ctx.model());
-  ring.radius_min = body.radius_min, ring.radius_max = body.radius_max;
+  // walkers, filled in at the same step up to what a file of these bodies holds, and the model's bodies
+  // (the defaults, or --model's; verify/context.hpp). The number matters at low density: a file that
+  // cannot pass walks at its slowest walker's pace. The same rings and seeds in both modes: all of them
+  // cost about 3 s, and fewer seeds make the edge bins a draw (verify/single_file_reading.hpp).
+  // In the experiments' 0.8 m the model's noise staggers the file into two (see the note below).
+  const PeriodicCorridor ring = single_file_ring(reference_type(ctx.model()), ctx.model().time_step_s);
+  const std::span<const int> walkers = single_file_walkers();
+  const int seeds = kSingleFileSeeds;
   const SocialForceParams& params = ctx.model().params;
-  // One file: the narrowest corridor the bodies can be placed in (2·R_max + 0.01 m; 0.48 m for the
-  // default bodies; verify/single_file_band.hpp). In the experiments' 0.8 m the model's noise staggers the
-  // file into two (see the note below).
-  ring.width_m = single_file_ring_width_m(ring.radius_max);
-  ring.dt_s = ctx.model().time_step_s;
-  // A file that cannot pass ends as one platoon behind its slowest walker; from a lattice start the
-  // fastest need up to a lap of relative motion to close up, hence the long start.
-  ring.warmup_s = 120.0;
-  ring.measure_s = 60.0;
-  // Free speeds measured as free speeds: persons who could pass one another (verify/single_file_band.hpp).
-  // The band's free-walking bin is a ring's pace, the pace its slowest walkers allow, so read as free speeds
-  // it would put the model's ring below the experiments' at the low end by construction (a diagnostic below).
-  const FreeSpeeds free = persons_free_speeds();
-  ring.v0_mean = free.mean;
-  ring.v0_sd = free.sd;
   r.layout = fmt::format("A ring of one file: a periodic corridor {:g} m long (the experiments' oval, CroMa series) and {:g} m wide "
                          "(the narrowest the bodies, R {:g}-{:g} m, can be placed in), free speeds {:.2f} +- {:.2f} m/s (persons who "
                          "could pass one another: the Juelich UO corridor runs at their lowest densities), the model's parameters; "
@@ -85,8 +52,6 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
       p90{"experiments, 90 %", {}, {}, true, 1};
   // Every walker's line density and speed, every 0.5 s of the steady state, pooled over the rings: the
   // experiments' points are such samples (docs/verification.md, rimea-16).
-  PeriodicCorridor sampled = ring;
-  sampled.sample_every_s = 0.5;
   std::vector<LineSample> samples;
   for (int n : walkers) {
     double speed = 0.0, offset = 0.0, slowest = 0.0;
@@ -95,7 +60,7 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
     const double mean_cell = ring.length_m / n;
     std::size_t even = 0, sampled_here = 0;
     for (int seed = 1; seed <= seeds; ++seed) {
-      const FdPoint p = periodic_fd(n / (ring.length_m * ring.width_m), static_cast<std::uint64_t>(seed), params, sampled);
+      const FdPoint p = periodic_fd(n / (ring.length_m * ring.width_m), static_cast<std::uint64_t>(seed), params, ring);
       speed += p.speed / seeds, offset += p.axis_offset_m / seeds, slowest += p.slowest_v0 / seeds;
       samples.insert(samples.end(), p.line_samples.begin(), p.line_samples.end());
       for (const LineSample& s : p.line_samples)
@@ -111,7 +76,7 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
                         : std::string{});
     const double line_density = n / ring.length_m;
     model.x.push_back(line_density), model.y.push_back(speed);
-    const SingleFileBin* b = bin_of(line_density);
+    const SingleFileBin* b = single_file_bin_of(line_density);
     r.notes.push_back(fmt::format("ring at {:.2f} P/m (N/L): mean speed {:.3f} m/s (slowest free speed in the ring {:.2f} m/s, mean over seeds; "
                                   "centres {:.3f} m from the axis on average){}{}",
                                   line_density, speed, slowest, offset, spread,
@@ -119,31 +84,21 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
                                                   b->rho_min, b->rho_max, b->v10, b->v50, b->v90)
                                     : std::string{}));
   }
-  // The samples' speeds by the band's bin, in one pass. Negative speeds are dropped, as the band's
-  // derivation drops the experiments' (scripts/rimea16_band).
-  const std::span<const SingleFileBin> bins = single_file_band();
-  std::vector<std::vector<double>> by_bin(bins.size());
-  for (const LineSample& s : samples)
-    if (const SingleFileBin* b = bin_of(s.line_density); b != nullptr && s.speed >= 0.0)
-      by_bin[static_cast<std::size_t>(b - bins.data())].push_back(s.speed);
-  for (std::size_t k = 0; k < bins.size(); ++k) {
-    const SingleFileBin& b = bins[k];
-    const std::vector<double>& in_bin = by_bin[k];
-    if (in_bin.empty()) continue;
+  for (const SingleFileBinReading& reading : read_single_file(samples)) {
+    const SingleFileBin& b = *reading.bin;
     const std::string bin = fmt::format("{:.1f}-{:.1f} P/m", b.rho_min, b.rho_max);
-    if (in_bin.size() < kMinSamplesPerBin) {
-      r.notes.push_back(fmt::format("bin {}: {} samples, fewer than {}: not judged", bin, in_bin.size(), kMinSamplesPerBin));
+    if (!reading.judged) {
+      r.notes.push_back(fmt::format("bin {}: {} samples, fewer than {}: not judged", bin, reading.samples, kMinSamplesPerBin));
       continue;
     }
-    const double m10 = percentile(in_bin, 10), m50 = percentile(in_bin, 50), m90 = percentile(in_bin, 90);
-    binned.x.push_back(0.5 * (b.rho_min + b.rho_max)), binned.y.push_back(m50);
+    binned.x.push_back(0.5 * (b.rho_min + b.rho_max)), binned.y.push_back(reading.m50);
     r.notes.push_back(fmt::format("bin {}: {} samples, model {:.3f} / {:.3f} / {:.3f} m/s, experiments {:.3f} / {:.3f} / {:.3f} m/s (10/50/90 %)",
-                                  bin, in_bin.size(), m10, m50, m90, b.v10, b.v50, b.v90));
-    r.checks.push_back(make_check(fmt::format("median speed, line density {}", bin), m50, b.v10, b.v90, "m/s"));
+                                  bin, reading.samples, reading.m10, reading.m50, reading.m90, b.v10, b.v50, b.v90));
+    r.checks.push_back(make_check(fmt::format("median speed, line density {}", bin), reading.m50, b.v10, b.v90, "m/s"));
   }
   // Why not the experiments' 0.8 m: there the file does not stay one (diagnostic, not judged).
   PeriodicCorridor wide = ring;
-  wide.width_m = 0.8;
+  wide.width_m = 0.8, wide.sample_every_s = 0.0;  // its mean speed only
   const FdPoint w = periodic_fd(1.5 / wide.width_m, 1, params, wide);
   r.notes.push_back(fmt::format("diagnostic, the experiments' 0.8 m width at 1.5 P/m: {:.3f} m/s, centres {:.3f} m "
                                 "from the axis on average (one file would be about 0)",
@@ -152,7 +107,8 @@ TestResult rimea_16_single_file(const TestContext& ctx) {
   // within a run; the ring's population until 2026-12-24) moves the whole curve down, the low end below the
   // band and the middle into it, and does not change how far the speed falls in between (diagnostic, not judged).
   PeriodicCorridor ring_pace = ring;
-  ring_pace.v0_mean = bin_of(0.3)->v50, ring_pace.v0_sd = single_file_within_run_free_speed_sd();
+  ring_pace.sample_every_s = 0.0;  // the ring means only
+  ring_pace.v0_mean = single_file_bin_of(0.3)->v50, ring_pace.v0_sd = single_file_within_run_free_speed_sd();
   for (int n : {8, 20}) {
     double speed = 0.0;
     for (int seed = 1; seed <= seeds; ++seed)
