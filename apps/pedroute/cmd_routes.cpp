@@ -45,15 +45,19 @@ void add_routes_command(CLI::App& app) {
     const std::string name = scenario.name.empty() ? args->scenario : scenario.name;
     render_routes(out / "routes.png", scenario, grid, routes,
                   fmt::format("{}: {} route(s), Δ = {:g} m", name, routes.routes.size(), settings.band_width_m));
+    const std::vector<std::filesystem::path> per_exit = render_routes_per_exit(out, scenario, grid, routes, name);
     write_file_atomically(out / "scenario-with-routes.json", scenario_to_json(generated.scenario));
 
     for (const Route& r : routes.routes) {
       std::string via;
       for (std::size_t k = 0; k + 1 < r.areas.size(); ++k) via += (k ? ", " : "") + r.areas[k];
-      fmt::print("{}: {} -> {} via [{}], {:.2f} m\n", r.name, r.origin, r.destination, via, r.length_m);
+      fmt::print("{}: {} -> {} {}, {:.2f} m\n", r.name, r.origin, r.destination,
+                 via.empty() ? std::string("direct") : "via [" + via + "]", r.length_m);
     }
-    fmt::print("wrote {}/routes.json, routes.png, scenario-with-routes.json ({} areas, δ = {:g} m, h = {:g} m)\n",
-               out.string(), routes.areas.size(), routes.slice_m, grid.spec.h);
+    std::string pictures = "routes.png";
+    for (const std::filesystem::path& p : per_exit) pictures += ", " + p.filename().string();
+    fmt::print("wrote {}/routes.json, {}, scenario-with-routes.json ({} areas, δ = {:g} m, h = {:g} m)\n",
+               out.string(), pictures, routes.areas.size(), routes.slice_m, grid.spec.h);
   });
 }
 

@@ -2,6 +2,7 @@
 #include "outputs/route_files.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <set>
 
@@ -28,21 +29,6 @@ Colour band_colour(double t) {
 
 const Colour kRouteColours[] = {{0.95, 0.80, 0.05, 1}, {0.85, 0.15, 0.15, 1}, {0.15, 0.55, 0.15, 1},
                                 {0.45, 0.20, 0.70, 1}, {0.10, 0.35, 0.85, 1}, {0.55, 0.35, 0.10, 1}};
-
-// Where a route line starts: the centroid of the origin's walkable cells, or the cell centre nearest
-// to it if the centroid is not walkable.
-Vec2 origin_start(const Geometry& geometry, const Grid& grid, const Area& origin) {
-  const std::vector<int> cells = cells_in(grid, origin.polygon);
-  Vec2 c{};
-  for (int idx : cells) c = c + grid.spec.centre(idx);
-  c = (1.0 / static_cast<double>(std::max<std::size_t>(1, cells.size()))) * c;
-  if (is_walkable(geometry, c)) return c;
-  Vec2 best = c;
-  double best_d = kInfinity;
-  for (int idx : cells)
-    if (const double d = norm(grid.spec.centre(idx) - c); d < best_d) best_d = d, best = grid.spec.centre(idx);
-  return best;
-}
 
 nlohmann::json ring_json(const Ring& ring) {
   nlohmann::json out = nlohmann::json::array();
@@ -84,7 +70,7 @@ std::string routes_json(const RouteSet& routes, double cell_size, bool wall_pena
 }
 
 void render_routes(const std::filesystem::path& path, const Scenario& scenario, const Grid& grid,
-                   const RouteSet& routes, const std::string& title) {
+                   const RouteSet& routes, const std::string& title, const std::string& destination) {
   const Geometry& geometry = scenario.geometry;
   const Box box = bounding_box(geometry);
   const double w = std::max(box.max.x - box.min.x, 1e-3), h = std::max(box.max.y - box.min.y, 1e-3);
@@ -93,14 +79,19 @@ void render_routes(const std::filesystem::path& path, const Scenario& scenario, 
   draw_geometry(canvas, geometry);
 
   const GridSpec& s = routes.spec;
-  const DistanceField* dest = routes.destinations.empty() ? nullptr : &routes.destinations.front().field;
+  std::vector<const DestinationField*> shown;
+  for (const DestinationField& d : routes.destinations)
+    if (destination.empty() || d.name == destination) shown.push_back(&d);
+  const std::vector<BandKind>& bands = destination.empty() || shown.empty() ? routes.bands : shown.front()->bands;
   std::vector<double> values(s.size(), std::nan(""));
   for (int idx = 0; idx < s.size(); ++idx) {
-    const BandKind kind = routes.bands[idx];
+    const BandKind kind = bands[idx];
     if (kind == BandKind::None) continue;
+    // Light and dark every Δ of distance to the nearest destination shown.
+    double distance = kInfinity;
+    for (const DestinationField* d : shown) distance = std::min(distance, d->field.at_cell(idx));
     int parity = 0;
-    if (dest && std::isfinite(dest->at_cell(idx)))
-      parity = static_cast<int>(std::floor(dest->at_cell(idx) / routes.band_width_m)) % 2;
+    if (std::isfinite(distance)) parity = static_cast<int>(std::floor(distance / routes.band_width_m)) % 2;
     values[idx] = 2.0 * (static_cast<int>(kind) - 1) + parity;
   }
   canvas.raster(s.x0, s.y0, s.h, s.nx, s.ny, values, 0.0, 5.0, band_colour);
@@ -111,7 +102,14 @@ void render_routes(const std::filesystem::path& path, const Scenario& scenario, 
     if (a.kind == AreaKind::Destination) canvas.fill_polygon(a.polygon, {0.15, 0.65, 0.25, 0.6});
     if (a.kind == AreaKind::Measurement) canvas.stroke_polygon(a.polygon, {0.0, 0.75, 0.85, 1}, 1.5);
   }
+  auto shows_route = [&](const Route& r) { return destination.empty() || r.destination == destination; };
+  auto shows_area = [&](const IntermediateArea& a) {
+    return std::any_of(routes.routes.begin(), routes.routes.end(), [&](const Route& r) {
+      return shows_route(r) && std::find(r.areas.begin(), r.areas.end(), a.name) != r.areas.end();
+    });
+  };
   for (const IntermediateArea& a : routes.areas)
+    if (shows_area(a))
     for (const Polygon& p : a.polygons) {
       canvas.fill_polygon(p, {0.05, 0.10, 0.45, 0.45});
       canvas.stroke_polygon(p, {0.05, 0.10, 0.45, 1}, 1.5);
@@ -124,17 +122,19 @@ void render_routes(const std::filesystem::path& path, const Scenario& scenario, 
   const std::size_t n = routes.routes.size();
   for (std::size_t k = n; k-- > 0;) {
     const Route& r = routes.routes[k];
+    if (!shows_route(r)) continue;
     if (const Area* origin = geometry.find_area(r.origin))
       canvas.polyline(trace_route(routes, r, origin_start(geometry, grid, *origin), 0.1),
                       kRouteColours[k % std::size(kRouteColours)], 2.5);
   }
   for (std::size_t k = 0; k < n; ++k) {
     const Route& r = routes.routes[k];
+    if (!shows_route(r)) continue;
     legend.emplace_back(fmt::format("{} ({} → {}, {:.1f} m)", r.name, r.origin, r.destination, r.length_m),
                         kRouteColours[k % std::size(kRouteColours)]);
   }
   for (const IntermediateArea& a : routes.areas) {
-    if (a.polygons.empty()) continue;
+    if (a.polygons.empty() || !shows_area(a)) continue;
     Vec2 c{};
     for (int idx : a.cells) c = c + s.centre(idx);
     c = (1.0 / static_cast<double>(a.cells.size())) * c;
@@ -143,6 +143,22 @@ void render_routes(const std::filesystem::path& path, const Scenario& scenario, 
   canvas.scale_bar();
   canvas.legend(legend);
   canvas.save(path);
+}
+
+std::vector<std::filesystem::path> render_routes_per_exit(const std::filesystem::path& directory,
+                                                          const Scenario& scenario, const Grid& grid,
+                                                          const RouteSet& routes, const std::string& title) {
+  std::vector<std::filesystem::path> written;
+  for (const DestinationField& d : routes.destinations) {
+    const auto of_set = [&](const Route& r) { return r.destination == d.name && r.destinations.size() > 1; };
+    if (std::none_of(routes.routes.begin(), routes.routes.end(), of_set)) continue;
+    std::string slug;
+    for (char c : d.name) slug += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
+    const std::filesystem::path path = directory / ("routes-" + slug + ".png");
+    render_routes(path, scenario, grid, routes, fmt::format("{}: the ways to {}", title, d.name), d.name);
+    written.push_back(path);
+  }
+  return written;
 }
 
 }  // namespace pedroute

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "routes/route_generator.hpp"
 #include "scenario/scenario.hpp"
@@ -13,7 +14,15 @@ namespace pedroute {
 
 std::string routes_json(const RouteSet& routes, double cell_size, bool wall_penalty);
 
+// The whole route set; with `destination`, only the search for the ways to that destination area: its
+// bands, the routes ending there and their intermediate areas (one picture per exit of a set).
 void render_routes(const std::filesystem::path& path, const Scenario& scenario, const Grid& grid,
-                   const RouteSet& routes, const std::string& title);
+                   const RouteSet& routes, const std::string& title, const std::string& destination = {});
+
+// One picture per destination area that ends routes of a destination set (routes-<area>.png, the name
+// made file-safe), beside the whole set's picture. Returns the files written.
+std::vector<std::filesystem::path> render_routes_per_exit(const std::filesystem::path& directory,
+                                                          const Scenario& scenario, const Grid& grid,
+                                                          const RouteSet& routes, const std::string& title);
 
 }  // namespace pedroute

@@ -90,17 +90,24 @@ class Generator {
     for (const auto& [d, os] : origins_of) {
       const Decision& dec = decisions[d];
       const double t = dec.slice * slice_;
+      std::vector<std::vector<int>> branch_cells;
       for (const auto& branch : dec.branches) {
         const int depth = std::min(area_slices_, dec.slice - 1 - branch.meet_slice);
         const int lowest = dec.slice - depth;
         std::vector<char> in_branch(graph.count(), 0);
         for (int c : branch.components)
           if (graph.slice[c] >= lowest) in_branch[c] = 1;
-        IntermediateArea area;
+        std::vector<int>& cells = branch_cells.emplace_back();
         for (int idx = 0; idx < grid_.spec.size(); ++idx) {
           const int c = graph.component[idx];
-          if (c >= 0 && in_branch[c] && !is_target[idx]) area.cells.push_back(idx);
+          if (c >= 0 && in_branch[c] && !is_target[idx]) cells.push_back(idx);
         }
+      }
+      for (std::size_t b = 0; b < dec.branches.size(); ++b) {
+        const auto& branch = dec.branches[b];
+        const int depth = std::min(area_slices_, dec.slice - 1 - branch.meet_slice);
+        IntermediateArea area;
+        area.cells = std::move(branch_cells[b]);
         if (area.cells.empty()) continue;
         area.name = next_name();
         area.downstream = target_name;
@@ -159,6 +166,9 @@ class Generator {
 
   void reserve_name(const std::string& name) { taken_.push_back(name); }
 
+  // Where the band kinds of the following expansions are painted (spec.size() cells).
+  void paint_into(std::vector<BandKind>& bands) { bands_ = &bands; }
+
  private:
   std::string next_name() {
     for (;;) {
@@ -191,7 +201,7 @@ class Generator {
     }
     for (int idx = 0; idx < grid_.spec.size(); ++idx) {
       const int c = graph.component[idx];
-      if (c >= 0) out_.bands[idx] = std::max(out_.bands[idx], kind[c]);
+      if (c >= 0) (*bands_)[idx] = std::max((*bands_)[idx], kind[c]);
     }
   }
 
@@ -201,6 +211,7 @@ class Generator {
   std::span<const double> speed_;
   int min_slices_ = 8, area_slices_ = 8;
   RouteSet& out_;
+  std::vector<BandKind>* bands_ = &out_.bands;
   std::vector<std::string> taken_;
   int counter_ = 1;
 };
@@ -211,7 +222,60 @@ int cell_at(const GridSpec& s, Vec2 p) {
   return s.inside(i, j) ? s.index(i, j) : -1;
 }
 
+// A route from the origin along `seq` (area indices in walking order) to `exit`, with its geodesic
+// length: the mean over the origin's cells of the distance to the first target, then each area's
+// level (the distance from its upstream edge to the next target).
+Route sequence_route(const RouteSet& out, const Origin& origin, const std::string& exit, const std::vector<int>& seq) {
+  Route r;
+  r.origin = origin.name;
+  r.destination = exit;
+  const DistanceField& first = seq.empty() ? *out.field_to(exit) : out.areas[seq.front()].field;
+  double sum = 0.0;
+  int count = 0;
+  for (int c : origin.cells)
+    if (std::isfinite(first.at_cell(c))) sum += first.at_cell(c), ++count;
+  r.length_m = count > 0 ? sum / count : kInfinity;
+  for (int a : seq) {
+    r.areas.push_back(out.areas[a].name);
+    r.length_m += out.areas[a].level_m;
+  }
+  r.areas.push_back(exit);
+  return r;
+}
+
+// Whether a walker from the origin's centre along the route enters another area of its destination
+// set before its own exit. It would arrive there (entering any area of the set is the arrival), so
+// the route is that exit's way and no alternative of its own.
+bool passes_another_exit(const Geometry& geometry, const Grid& grid, const RouteSet& out, const Route& r) {
+  if (r.destinations.size() < 2) return false;
+  std::vector<const DestinationField*> others;
+  for (const DestinationField& d : out.destinations)
+    if (d.name != r.destination &&
+        std::find(r.destinations.begin(), r.destinations.end(), d.name) != r.destinations.end())
+      others.push_back(&d);
+  const Area* origin = geometry.find_area(r.origin);
+  for (Vec2 p : trace_route(out, r, origin_start(geometry, grid, *origin), 0.5 * grid.spec.h)) {
+    const int c = cell_at(grid.spec, p);
+    for (const DestinationField* d : others)
+      if (c >= 0 && std::binary_search(d->cells.begin(), d->cells.end(), c)) return true;
+  }
+  return false;
+}
+
 }  // namespace
+
+Vec2 origin_start(const Geometry& geometry, const Grid& grid, const Area& origin) {
+  const std::vector<int> cells = cells_in(grid, origin.polygon);
+  Vec2 c{};
+  for (int idx : cells) c = c + grid.spec.centre(idx);
+  c = (1.0 / static_cast<double>(std::max<std::size_t>(1, cells.size()))) * c;
+  if (is_walkable(geometry, c)) return c;
+  Vec2 best = c;
+  double best_d = kInfinity;
+  for (int idx : cells)
+    if (const double d = norm(grid.spec.centre(idx) - c); d < best_d) best_d = d, best = grid.spec.centre(idx);
+  return best;
+}
 
 const IntermediateArea* RouteSet::find_area(const std::string& name) const {
   for (const auto& a : areas)
@@ -254,126 +318,78 @@ RouteSet generate_routes(const Geometry& geometry, const Grid& grid, const Route
         for (const Area& d : geometry.areas)
           if (d.kind == AreaKind::Destination) pairs.push_back({o.name, {d.name}});
 
-  // Per destination (set), all its origins at once (they share intermediate areas).
-  std::vector<std::vector<std::string>> destinations;
   for (const auto& [o, set] : pairs) {
     if (set.empty()) throw std::invalid_argument("route generator: origin '" + o + "' has no destination");
     if (!geometry.find_area(o)) throw std::invalid_argument("route generator: no area named '" + o + "'");
     for (const std::string& d : set)
       if (!geometry.find_area(d)) throw std::invalid_argument("route generator: no area named '" + d + "'");
-    if (std::find(destinations.begin(), destinations.end(), set) == destinations.end()) destinations.push_back(set);
   }
-  Generator generator(geometry, grid, settings.band_width_m, out.slice_m, options.min_area_depth_m, options.speed,
-                      out);
-  for (const Area& a : geometry.areas) generator.reserve_name(a.name);
+  // Every destination area once, in order of first mention, with every origin that may end there. A
+  // destination set's alternatives are the ways to each of its areas: cut on the union's field, the
+  // bands also split where nothing separates the ways (between the catchments of two exits).
+  std::vector<std::string> exits;
+  for (const auto& [o, set] : pairs)
+    for (const std::string& d : set)
+      if (std::find(exits.begin(), exits.end(), d) == exits.end()) exits.push_back(d);
   FastMarchingOptions fm;
   fm.speed = options.speed;
-  // The unrestricted field of one destination area, kept once in out.destinations.
-  auto destination_field = [&](const std::string& name) -> const DestinationField& {
-    for (const DestinationField& d : out.destinations)
-      if (d.name == name) return d;
+  for (const std::string& name : exits) {
     DestinationField df;
     df.name = name;
     df.cells = cells_in(grid, geometry.find_area(name)->polygon);
     df.field = DistanceField(grid.spec, fast_marching(grid, df.cells, fm));
+    df.bands.assign(grid.spec.size(), BandKind::None);
     out.destinations.push_back(std::move(df));
-    return out.destinations.back();
-  };
-
-  for (const std::vector<std::string>& set : destinations) {
-    std::vector<Origin> origins;
+  }
+  Generator generator(geometry, grid, settings.band_width_m, out.slice_m, options.min_area_depth_m, options.speed,
+                      out);
+  for (const Area& a : geometry.areas) generator.reserve_name(a.name);
+  std::vector<std::string> origin_names;
+  for (const auto& [o, set] : pairs)
+    if (std::find(origin_names.begin(), origin_names.end(), o) == origin_names.end()) origin_names.push_back(o);
+  std::vector<Origin> origins;
+  for (const std::string& o : origin_names) origins.push_back({o, cells_in(grid, geometry.find_area(o)->polygon)});
+  // sequences[e][o]: intermediate-area sequences from origin o to exit e.
+  std::vector<std::map<int, Sequences>> sequences(exits.size());
+  for (std::size_t e = 0; e < exits.size(); ++e) {
     std::vector<int> ids;
-    for (const auto& [o, d] : pairs)
-      if (d == set) {
-        ids.push_back(static_cast<int>(origins.size()));
-        origins.push_back({o, cells_in(grid, geometry.find_area(o)->polygon)});
-      }
-    for (const std::string& name : set) destination_field(name);
-    // The bands are cut on the distance to the set (to the one area itself for a single destination).
-    std::vector<Polygon> polygons;
-    for (const std::string& name : set) polygons.push_back(geometry.find_area(name)->polygon);
-    const std::vector<int> dest_cells = cells_in(grid, polygons);
-    std::vector<double> distance;
-    if (set.size() == 1) {
-      const std::span<const double> v = destination_field(set.front()).field.values();
-      distance.assign(v.begin(), v.end());
-    } else {
-      distance = fast_marching(grid, dest_cells, fm);
-    }
-    const std::map<int, Sequences> sequences = generator.expand(distance, dest_cells, {}, set.front(), origins, ids, 0);
-
-    for (const auto& [o, seqs] : sequences) {
-      std::vector<Route> routes;
-      for (const std::vector<int>& seq : seqs) {
-        Route r;
-        r.origin = origins[o].name;
+    for (std::size_t o = 0; o < origins.size(); ++o)
+      if (std::any_of(pairs.begin(), pairs.end(), [&](const auto& pair) {
+            return pair.first == origins[o].name &&
+                   std::find(pair.second.begin(), pair.second.end(), exits[e]) != pair.second.end();
+          }))
+        ids.push_back(static_cast<int>(o));
+    DestinationField& d = out.destinations[e];
+    const std::span<const double> v = d.field.values();
+    generator.paint_into(d.bands);
+    sequences[e] = generator.expand(std::vector<double>(v.begin(), v.end()), d.cells, {}, d.name, origins, ids, 0);
+  }
+  for (const DestinationField& d : out.destinations)
+    for (int idx = 0; idx < grid.spec.size(); ++idx) out.bands[idx] = std::max(out.bands[idx], d.bands[idx]);
+  std::vector<std::pair<std::string, std::vector<std::string>>> done;
+  for (const auto& pair : pairs) {
+    if (std::find(done.begin(), done.end(), pair) != done.end()) continue;
+    done.push_back(pair);
+    const auto& [origin_name, set] = pair;
+    const auto named = std::find(origin_names.begin(), origin_names.end(), origin_name);
+    const int o = static_cast<int>(named - origin_names.begin());
+    std::vector<Route> routes;
+    for (const std::string& exit : set) {
+      const std::size_t e = static_cast<std::size_t>(std::find(exits.begin(), exits.end(), exit) - exits.begin());
+      const auto it = sequences[e].find(o);
+      if (it == sequences[e].end()) continue;
+      for (const std::vector<int>& seq : it->second) {
+        Route r = sequence_route(out, origins[o], exit, seq);
         r.destinations = set;
-        // The exit: the set's area nearest (on average) to where the last leg starts. Branches of the
-        // set's bands lead to one area each, so this is the area the leg's field leads to.
-        const std::vector<int>& leg_start = seq.empty() ? origins[o].cells : out.areas[seq.back()].cells;
-        r.destination = set.front();
-        double best = kInfinity;
-        for (const std::string& name : set) {
-          const DistanceField& f = destination_field(name).field;
-          double sum = 0.0;
-          for (int c : leg_start) sum += std::isfinite(f.at_cell(c)) ? f.at_cell(c) : 1e30;
-          if (sum < best) best = sum, r.destination = name;
-        }
-        if (!seq.empty() && set.size() > 1) out.areas[seq.back()].downstream = r.destination;
-        // Geodesic length along the sequence: to the first area's upstream edge, then each area's
-        // level (the distance from its upstream edge to the next target).
-        const DistanceField& first = seq.empty() ? destination_field(r.destination).field : out.areas[seq.front()].field;
-        double sum = 0.0;
-        int count = 0;
-        for (int c : origins[o].cells)
-          if (std::isfinite(first.at_cell(c))) sum += first.at_cell(c), ++count;
-        r.length_m = count > 0 ? sum / count : kInfinity;
-        for (int a : seq) {
-          r.areas.push_back(out.areas[a].name);
-          r.length_m += out.areas[a].level_m;
-        }
-        r.areas.push_back(r.destination);
-        if (std::isfinite(r.length_m)) routes.push_back(std::move(r));
+        if (std::isfinite(r.length_m) && !passes_another_exit(geometry, grid, out, r)) routes.push_back(std::move(r));
       }
-      // A destination set: every exit that is the nearest one for some of the origin is an
-      // alternative, even where no decision separates it (an origin spanning the catchments of
-      // several exits reaches them without crossing a split band): the direct route to it.
-      if (set.size() > 1) {
-        std::vector<int> nearest_for(set.size(), 0);
-        for (int c : origins[o].cells) {
-          std::size_t best = set.size();
-          double best_d = kInfinity;
-          for (std::size_t k = 0; k < set.size(); ++k) {
-            const double d = destination_field(set[k]).field.at_cell(c);
-            if (d < best_d) best_d = d, best = k;
-          }
-          if (best < set.size()) ++nearest_for[best];
-        }
-        for (std::size_t k = 0; k < set.size(); ++k) {
-          if (nearest_for[k] == 0 ||
-              std::any_of(routes.begin(), routes.end(), [&](const Route& r) { return r.destination == set[k]; }))
-            continue;
-          Route r;
-          r.origin = origins[o].name;
-          r.destinations = set;
-          r.destination = set[k];
-          r.areas = {set[k]};
-          const DistanceField& f = destination_field(set[k]).field;
-          double sum = 0.0;
-          int count = 0;
-          for (int c : origins[o].cells)
-            if (std::isfinite(f.at_cell(c))) sum += f.at_cell(c), ++count;
-          r.length_m = count > 0 ? sum / count : kInfinity;
-          if (std::isfinite(r.length_m)) routes.push_back(std::move(r));
-        }
-      }
-      std::stable_sort(routes.begin(), routes.end(), [](const Route& a, const Route& b) {
-        return a.length_m != b.length_m ? a.length_m < b.length_m : a.areas < b.areas;
-      });
-      for (std::size_t k = 0; k < routes.size(); ++k) {
-        routes[k].name = fmt::format("route {}", k + 1);
-        out.routes.push_back(std::move(routes[k]));
-      }
+    }
+    std::stable_sort(routes.begin(), routes.end(), [](const Route& a, const Route& b) {
+      return a.length_m != b.length_m ? a.length_m < b.length_m : a.areas < b.areas;
+    });
+    for (std::size_t k = 0; k < routes.size(); ++k) {
+      routes[k].name = fmt::format("route {}", k + 1);
+      out.routes.push_back(std::move(routes[k]));
     }
   }
   return out;

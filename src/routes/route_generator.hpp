@@ -50,6 +50,7 @@ struct DestinationField {
   std::string name;
   std::vector<int> cells;   // the destination's cells, sorted
   DistanceField field;      // unrestricted distance to the destination
+  std::vector<BandKind> bands;  // per cell: the band kinds of the search for the ways to this destination
 };
 
 struct RouteSet {
@@ -57,7 +58,7 @@ struct RouteSet {
   std::vector<IntermediateArea> areas;
   std::vector<DestinationField> destinations;
   GridSpec spec;
-  std::vector<BandKind> bands;   // per cell (spec.size())
+  std::vector<BandKind> bands;   // per cell (spec.size()): the highest kind over the destinations' searches
   double band_width_m = 0.0;     // Δ used
   double slice_m = 0.0;          // δ used: max(settings.slice_m, 1.5 h / min speed), docs/routes.md
 
@@ -67,8 +68,9 @@ struct RouteSet {
 
 struct RouteGeneratorOptions {
   // Origins and the destination (set) to generate routes for, by area name; empty = every origin ×
-  // every destination area. For a set of several areas the routes lead to the nearest of them, so
-  // where the distance bands to the set fall apart the exit becomes part of the route.
+  // every destination area. For a set of several areas the routes are the ways to each of them
+  // (each area's own distance map cut into bands), less those that pass another area of the set
+  // first: one route per exit in an open room, more where obstacles separate ways to an exit.
   std::vector<std::pair<std::string, std::vector<std::string>>> pairs;
   // Intermediate areas are at least this deep along the flow (a pedestrian must be able to step on
   // one), as long as their branches stay apart that far; never shallower than Δ.
@@ -86,6 +88,10 @@ RouteSet generate_routes(const Geometry& geometry, const Grid& grid, const Route
 // The path a pedestrian walking in the direction of the shortest path takes along `route` from `start`:
 // follows −∇ of each target's field in turn, switching when the current area's cells are reached.
 std::vector<Vec2> trace_route(const RouteSet& routes, const Route& route, Vec2 start, double step_m = 0.05);
+
+// Where a route's walk from an origin starts for pictures and checks: the centroid of the origin's
+// cells, or the cell centre nearest to it where the centroid is not walkable.
+Vec2 origin_start(const Geometry& geometry, const Grid& grid, const Area& origin);
 
 // Same, for an explicit sequence of (field, target cells) pairs — used to compare alternatives.
 struct TraceTarget {
