@@ -69,8 +69,8 @@ py::dict runs_by_column(const fs::path& path) {
   return out;
 }
 
-StudyConfig study_config(const py::object& config) {
-  if (config.is_none()) return StudyConfig{};
+StudyConfig study_config(const py::object& config, const Scenario& scenario) {
+  if (config.is_none()) return default_study_config(scenario);
   if (py::isinstance<py::dict>(config))
     return parse_study_config(json_dumps(config), "<dict>");
   return load_study_config(py::str(config).cast<std::string>());
@@ -82,7 +82,7 @@ StudyConfig study_config(const py::object& config) {
 py::dict study(const Scenario& scenario, int replications, std::uint64_t seed, const py::object& out, int threads,
                int assignment_replications, const py::object& config) {
   if (replications < 1) throw py::value_error("study: replications must be >= 1");
-  const StudyConfig columns = study_config(config);
+  const StudyConfig columns = study_config(config, scenario);
   const OutputDir dir(out, "study");
   // resume as `pedroute study`: a call after Ctrl-C resumes the finished stages.
   const StudyOptions options{.out = dir.path(), .runs = replications, .threads = threads, .seed = seed,

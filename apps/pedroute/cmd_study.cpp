@@ -68,7 +68,7 @@ void add_study_command(CLI::App& app) {
     options->resume = single;
     options->stop = single ? &stop_requested : nullptr;
     const Scenario loaded = load_scenario(*scenario);
-    const StudyConfig config = config_file->empty() ? StudyConfig{} : load_study_config(*config_file);
+    const StudyConfig config = config_file->empty() ? default_study_config(loaded) : load_study_config(*config_file);
     std::optional<StopOnSignals> stop_on_signals;
     if (single) stop_on_signals.emplace();
     run_study(loaded, config, *options);

@@ -133,4 +133,13 @@ void CrowdSlowness::apply(std::span<const BodyDelay> bodies, std::span<const dou
   }
 }
 
+double CrowdSlowness::people(int idx) const {
+  return mass_.empty() ? 0.0 : static_cast<double>(mass_[idx]) / kFixed;
+}
+
+double CrowdSlowness::density(int idx) const {
+  const double covered = coverage_.empty() ? 0.0 : coverage_[idx];
+  return covered > 0.0 ? people(idx) / (spec_.h * spec_.h * covered) : 0.0;
+}
+
 }  // namespace pedroute

@@ -40,6 +40,10 @@ class CrowdSlowness {
   // slowness = base + the crowd's added slowness, per cell; base is +∞ where not walkable (kept).
   // Independent of the order of `bodies`; allocates nothing after the first call.
   void apply(std::span<const BodyDelay> bodies, std::span<const double> base, std::vector<double>& slowness);
+  // Occupancy::Density: the pedestrians the last apply() put on cell idx, and their density there
+  // (boundary-corrected, P/m²). 0 for the body-disc rules.
+  double people(int idx) const;
+  double density(int idx) const;
 
  private:
   void stamp_density(const BodyDelay& body);

@@ -25,12 +25,15 @@ DynamicPotential::DynamicPotential(const DynamicPotentialSetup& setup, const Dis
       slowness_(setup.base_slowness),
       speed_(setup.base_slowness.size()),
       crowd_(setup.grid, setup.settings, setup.kernel_coverage),
-      marcher_(setup.grid) {}
+      marcher_(setup.grid) {
+  if (setup.settings.queue == QueueEstimate::Capacity) queue_.emplace(setup);
+}
 
 void DynamicPotential::update(const AgentsView& agents, int destination_area) {
   const DynamicPotentialSettings& settings = setup_->settings;
   const std::span<const double> empty_time = setup_->empty_time.values();
   bodies_.clear();
+  double v0_sum = 0.0;
   for (std::size_t k = 0; k < agents.size(); ++k) {
     if (!settings.count_all && agents.destination[k] != destination_area) continue;
     const Vec2 p = agents.position[k];
@@ -40,13 +43,19 @@ void DynamicPotential::update(const AgentsView& agents, int destination_area) {
     const double free_speed = agents.v0[k] * setup_->stairs.speed_factor(p, -1.0 * grad);
     const double extra = occupied_slowness(agents.velocity[k], free_speed, grad, settings) - 1.0;
     bodies_.push_back({p, agents.radius[k], extra});
+    v0_sum += agents.v0[k];
   }
   crowd_.apply(bodies_, setup_->base_slowness, slowness_);
   const int n = setup_->grid.spec.size();
   for (int idx = 0; idx < n; ++idx) speed_[idx] = std::isfinite(slowness_[idx]) ? 1.0 / slowness_[idx] : 0.0;
   FastMarchingOptions options;  // second order, as the static field
   options.speed = speed_;
-  marcher_.solve(setup_->sources, options, solution_);
+  if (queue_) {
+    const double v_ref = bodies_.empty() ? 1.0 : v0_sum / static_cast<double>(bodies_.size());
+    queue_->solve(crowd_, options, v_ref, marcher_, solution_);
+  } else {
+    marcher_.solve(setup_->sources, options, solution_);
+  }
   travel_time_.assign(solution_);  // buffers reused: an update allocates nothing
   for (int idx = 0; idx < n; ++idx)
     delay_values_[idx] = std::isfinite(solution_[idx]) && std::isfinite(empty_time[idx])

@@ -9,12 +9,14 @@
 // pedestrian for the density occupancy, ahead of it for the body-disc rules).
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "dynamic/crowd_slowness.hpp"
 #include "dynamic/dynamic_potential_setup.hpp"
 #include "dynamic/dynamic_settings.hpp"
+#include "dynamic/queue_discharge.hpp"
 #include "field/distance_field.hpp"
 #include "field/grid.hpp"
 #include "field/marching_workspace.hpp"
@@ -61,6 +63,7 @@ class DynamicPotential {
   CrowdSlowness crowd_;                // the crowd's added slowness (occupancy rule)
   std::vector<BodyDelay> bodies_;      // reused buffer: the pedestrians counted in this update
   MarchingWorkspace marcher_;          // Fast Marching with buffers kept between updates
+  std::optional<QueueDischarge> queue_;  // the capacity estimate (settings.queue == Capacity)
   bool updated_ = false;
 };
 

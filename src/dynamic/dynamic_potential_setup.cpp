@@ -41,6 +41,53 @@ void close_leaks(Grid& grid, std::span<const Segment> walls) {
   for (int idx : to_close) grid.walkable[idx] = 0;
 }
 
+// An exit's width as the crowd meets it: the narrowest cross-section of its own catchment within
+// the first kWidthReach_m of its distance map (rings one cell thick: cells × h² / h). A passage gives
+// its width, an area on open floor the length of its boundary the crowd can step over.
+constexpr double kWidthReach_m = 3.0;
+double exit_width(const DynamicPotentialSetup& s, int e) {
+  const double h = s.grid.spec.h;
+  const int rings = static_cast<int>(std::ceil(kWidthReach_m / h));
+  std::vector<int> count(rings, 0);
+  const std::vector<double>& d = s.exits[e].distance;
+  for (int idx = 0; idx < s.grid.spec.size(); ++idx) {
+    if (s.nearest_exit[idx] != e || !(d[idx] > 0.0)) continue;
+    // Rings centred on whole cell steps: a passage's cells lie at whole steps from its exit, and
+    // flooring would split a ring at the rounding of d = k·h.
+    const int ring = static_cast<int>(std::lround(d[idx] / h));
+    if (ring >= 1 && ring < rings) ++count[ring];
+  }
+  int narrowest = 0;
+  for (int r = 0; r < rings; ++r)
+    if (count[r] > 0 && (narrowest == 0 || count[r] < narrowest)) narrowest = count[r];
+  return narrowest * h;
+}
+
+// Each exit's geodesic distance map, the cells in order of it and its width, and each cell's
+// nearest exit: what the capacity estimate needs to count the people ahead at an exit.
+void label_exits(DynamicPotentialSetup& s, std::span<const Polygon> destinations, MarchingWorkspace& marcher) {
+  const int n = s.grid.spec.size();
+  s.nearest_exit.assign(n, -1);
+  std::vector<double> speed(n);
+  for (int idx = 0; idx < n; ++idx) speed[idx] = std::isfinite(s.base_slowness[idx]) ? 1.0 : 0.0;
+  FastMarchingOptions options;
+  options.speed = speed;
+  std::vector<double> nearest(n, kInfinity);
+  for (const Polygon& polygon : destinations) {
+    DynamicPotentialSetup::Exit& exit = s.exits.emplace_back();
+    exit.cells = cells_in(s.grid, polygon);
+    marcher.solve(exit.cells, options, exit.distance);
+    for (int idx = 0; idx < n; ++idx) {
+      if (std::isfinite(exit.distance[idx])) exit.order.push_back(idx);
+      if (exit.distance[idx] < nearest[idx]) nearest[idx] = exit.distance[idx], s.nearest_exit[idx] = static_cast<int>(s.exits.size()) - 1;
+    }
+    std::sort(exit.order.begin(), exit.order.end(), [&](int a, int b) {
+      return exit.distance[a] != exit.distance[b] ? exit.distance[a] < exit.distance[b] : a < b;
+    });
+  }
+  for (std::size_t e = 0; e < s.exits.size(); ++e) s.exits[e].width_m = exit_width(s, static_cast<int>(e));
+}
+
 }  // namespace
 
 DynamicPotentialSetup dynamic_potential_setup(const Geometry& geometry, std::span<const Segment> walls,
@@ -49,6 +96,8 @@ DynamicPotentialSetup dynamic_potential_setup(const Geometry& geometry, std::spa
   if (!(settings.cell_size > 0.0)) throw std::invalid_argument("dynamic potential: cell_size must be > 0");
   if (!(settings.saturation_density > 0.0) || !(settings.kernel_radius > 0.0))
     throw std::invalid_argument("dynamic potential: saturation_density and kernel_radius must be > 0");
+  if (settings.queue == QueueEstimate::Capacity && !(settings.specific_flow > 0.0))
+    throw std::invalid_argument("dynamic potential: specific_flow must be > 0");
   DynamicPotentialSetup s;
   s.settings = settings;
   s.grid = rasterise(geometry, settings.cell_size);
@@ -103,6 +152,7 @@ DynamicPotentialSetup dynamic_potential_setup(const Geometry& geometry, std::spa
       delay[idx] = std::isfinite(with_stairs[idx]) && std::isfinite(reference[idx]) ? with_stairs[idx] - reference[idx] : kInfinity;
   }
   s.zero_delay = DistanceField(s.grid.spec, std::move(delay));
+  if (settings.queue == QueueEstimate::Capacity) label_exits(s, destinations, marcher);
   return s;
 }
 

@@ -27,6 +27,18 @@ struct DynamicPotentialSetup {
   StairMap stairs;                    // the geometry's stairs (their factors for the crowd's free speeds)
   std::vector<double> kernel_coverage;  // walkable share of the density kernel per cell (crowd_slowness.hpp)
   double look_ahead_m = 0.0;          // where the delay's gradient is read, ahead of the pedestrian
+  // The capacity estimate only (settings.queue == Capacity; empty otherwise), per destination polygon
+  // (exit): its cells, the geodesic distance to it (walls closed as above, no wall penalty: metres;
+  // +∞ where unreached), the reached cells nearest first, and the width the crowd meets; per cell the
+  // nearest exit (-1 where none is reached).
+  struct Exit {
+    std::vector<int> cells;
+    std::vector<double> distance;
+    std::vector<int> order;
+    double width_m = 0.0;
+  };
+  std::vector<Exit> exits;
+  std::vector<int> nearest_exit;
 };
 
 // geometry: the scenario's; destinations: the target polygon, or a destination set's polygons (T is

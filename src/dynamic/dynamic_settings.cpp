@@ -19,4 +19,12 @@ const char* dynamic_direction_name(DynamicDirection d) {
   return "delay-ahead";
 }
 
+const char* queue_estimate_name(QueueEstimate q) {
+  switch (q) {
+    case QueueEstimate::Reference: return "reference";
+    case QueueEstimate::Capacity: return "capacity";
+  }
+  return "reference";
+}
+
 }  // namespace pedroute

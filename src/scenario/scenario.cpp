@@ -487,7 +487,8 @@ AssignmentSettings parse_assignment(const Parser& P, const json& j, const std::s
 
 DynamicPotentialSettings parse_dynamic(const Parser& P, const json& j, const std::string& ptr) {
   P.object(j, ptr, {"enabled", "g", "h", "impact_percent", "interval_s", "cell_size", "occupancy",
-                    "saturation_density", "kernel_radius", "direction", "count", "look_ahead_m"});
+                    "saturation_density", "kernel_radius", "direction", "count", "look_ahead_m", "queue",
+                    "specific_flow"});
   DynamicPotentialSettings d;
   P.opt(j, ptr, "enabled", d.enabled);
   P.opt(j, ptr, "g", d.g, kNonNegative);
@@ -510,6 +511,12 @@ DynamicPotentialSettings parse_dynamic(const Parser& P, const json& j, const std
   P.opt(j, ptr, "look_ahead_m", d.look_ahead_m, {0.0, 5.0});
   if (j.contains("count"))
     d.count_all = P.choice(j["count"], join(ptr, "count"), {"same-destination", "all"}) == "all";
+  if (j.contains("queue")) {
+    const std::string q = P.choice(j["queue"], join(ptr, "queue"), {"reference", "capacity"});
+    for (QueueEstimate x : {QueueEstimate::Reference, QueueEstimate::Capacity})
+      if (q == queue_estimate_name(x)) d.queue = x;
+  }
+  P.opt(j, ptr, "specific_flow", d.specific_flow, {0.0, 10.0, true, false});
   return d;
 }
 
@@ -845,7 +852,9 @@ std::string scenario_to_json(const Scenario& s) {
                                    {"saturation_density", dp.saturation_density},
                                    {"kernel_radius", dp.kernel_radius},
                                    {"direction", dynamic_direction_name(dp.direction)},
-                                   {"count", dp.count_all ? "all" : "same-destination"}};
+                                   {"count", dp.count_all ? "all" : "same-destination"},
+                                   {"queue", queue_estimate_name(dp.queue)},
+                                   {"specific_flow", dp.specific_flow}};
   if (dp.look_ahead_m >= 0.0) root["dynamic_potential"]["look_ahead_m"] = dp.look_ahead_m;
   root["output"] = json{{"fps", s.output.fps},
                         {"density_times_s", s.output.density_times_s},

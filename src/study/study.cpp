@@ -1,6 +1,7 @@
 #include "study/study.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <atomic>
 #include <cmath>
 #include <exception>
@@ -351,7 +352,18 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
     return static_cast<std::size_t>(std::find(starts.begin(), starts.end(), start) - starts.begin());
   };
 
-  // 3. Table 1: many seeded runs of each configuration.
+  // 3. Table 1: many seeded runs of each configuration. A dynamic-potential column with its own queue
+  // estimate runs on a world whose potentials were set up with it.
+  std::deque<World> queue_worlds;
+  std::vector<std::string> queue_names;
+  auto world_with_queue = [&](const std::string& name) -> const World& {
+    const auto known = std::find(queue_names.begin(), queue_names.end(), name);
+    if (known != queue_names.end()) return queue_worlds[static_cast<std::size_t>(known - queue_names.begin())];
+    Scenario variant = scenario;
+    variant.dynamic_potential.queue = name == "capacity" ? QueueEstimate::Capacity : QueueEstimate::Reference;
+    queue_names.push_back(name);
+    return queue_worlds.emplace_back(build_world(variant, /*with_dynamic_potential=*/true));
+  };
   std::vector<Column> columns;
   for (const StudyColumn& sc : config.columns) {
     Column c{sc.key, sc.title, &world_direct, {}, {}};
@@ -362,7 +374,10 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
       for (const AssignmentResult& r : a.classes) shares.push_back(r.final_shares);
       c.options = equilibrium_run_options(world_routes, classes, shares, options.seed, a.min_pedestrians_per_route);
     }
-    if (sc.routing == ColumnRouting::DynamicPotential) c.options.dynamic_potential = true;
+    if (sc.routing == ColumnRouting::DynamicPotential) {
+      c.options.dynamic_potential = true;
+      if (!sc.queue.empty()) c.world = &world_with_queue(sc.queue);
+    }
     columns.push_back(std::move(c));
   }
   for (Column& c : columns) {
@@ -728,6 +743,16 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
   if (fs::exists(out)) fs::rename(out, old);
   fs::rename(partial, out);
   fs::remove_all(old);
+}
+
+StudyConfig default_study_config(const Scenario& scenario) {
+  StudyConfig config;
+  const bool exit_choice = std::any_of(scenario.demand.begin(), scenario.demand.end(),
+                                       [](const DemandGroup& d) { return d.destinations.size() > 1; });
+  if (exit_choice)
+    config.columns.push_back({"one_shot_capacity", "one-shot assignment (dynamic potential, capacity estimate)",
+                              ColumnRouting::DynamicPotential, "", "capacity"});
+  return config;
 }
 
 }  // namespace pedroute

@@ -39,4 +39,9 @@ class StudyInterrupted : public std::runtime_error {
 // "<out>.partial" keeps only that cache: no output file of an unfinished study is left behind.
 void run_study(const Scenario& scenario, const StudyConfig& config, const StudyOptions& options);
 
+// The study a scenario gets without a configuration file: the seed's three columns and, where a
+// group may leave by any of several exits, the dynamic potential's capacity estimate beside its
+// reference definition (docs/dynamic-potential.md, "Queues and capacity").
+StudyConfig default_study_config(const Scenario& scenario);
+
 }  // namespace pedroute

@@ -50,7 +50,7 @@ StudyConfig parse_study_config(const std::string& json_text, const std::string& 
     std::set<std::string> seen;
     for (std::size_t k = 0; k < cols.size(); ++k) {
       const std::string ptr = fmt::format("/columns/{}", k);
-      R.object(cols[k], ptr, {"key", "title", "routing", "start"});
+      R.object(cols[k], ptr, {"key", "title", "routing", "start", "queue"});
       StudyColumn col;
       if (!cols[k].contains("key")) R.fail(ptr, "missing required key 'key'");
       col.key = R.string(cols[k]["key"], ptr + "/key");
@@ -76,6 +76,13 @@ StudyConfig parse_study_config(const std::string& json_text, const std::string& 
           R.fail(ptr + "/start", fmt::format("start '{}' is not among assignment_starts", col.start));
       } else if (cols[k].contains("start")) {
         R.fail(ptr + "/start", "only an equilibrium column has a start");
+      }
+      if (cols[k].contains("queue")) {
+        if (col.routing != ColumnRouting::DynamicPotential)
+          R.fail(ptr + "/queue", "only a dynamic-potential column has a queue estimate");
+        col.queue = R.string(cols[k]["queue"], ptr + "/queue");
+        if (col.queue != "reference" && col.queue != "capacity")
+          R.fail(ptr + "/queue", fmt::format("unknown queue estimate '{}'; known: 'reference', 'capacity'", col.queue));
       }
       c.columns.push_back(std::move(col));
     }
@@ -134,6 +141,7 @@ std::string study_config_to_json(const StudyConfig& c) {
   for (const StudyColumn& col : c.columns) {
     ordered_json cj{{"key", col.key}, {"title", col.title}, {"routing", kRoutingNames[static_cast<int>(col.routing)]}};
     if (col.routing == ColumnRouting::Equilibrium) cj["start"] = col.start;
+    if (!col.queue.empty()) cj["queue"] = col.queue;
     j["columns"].push_back(cj);
   }
   if (!c.reference_label.empty()) {

@@ -23,6 +23,7 @@ struct StudyColumn {
   std::string title;  // for people
   ColumnRouting routing = ColumnRouting::Shortest;
   std::string start;  // Equilibrium: the assignment start whose final shares it simulates
+  std::string queue;  // DynamicPotential: "reference" or "capacity" (docs/dynamic-potential.md); "": the scenario's
 };
 
 struct ReferenceValues {
@@ -32,9 +33,9 @@ struct ReferenceValues {
 struct StudyConfig {
   std::string title = "pedroute study";
   std::vector<StudyColumn> columns = {
-      {"before", "before assignment (all on the shortest path)", ColumnRouting::Shortest, ""},
-      {"equilibrium", "equilibrium (shares from the equal start)", ColumnRouting::Equilibrium, "equal"},
-      {"one_shot", "one-shot assignment (dynamic potential)", ColumnRouting::DynamicPotential, ""}};
+      {"before", "before assignment (all on the shortest path)", ColumnRouting::Shortest, "", ""},
+      {"equilibrium", "equilibrium (shares from the equal start)", ColumnRouting::Equilibrium, "equal", ""},
+      {"one_shot", "one-shot assignment (dynamic potential)", ColumnRouting::DynamicPotential, "", ""}};
   std::vector<std::string> assignment_starts = {"equal"};  // initial shares ("equal", "shortest-97")
   std::string reference_label;                      // e.g. "paper"; empty: no reference
   std::string reference_source;                     // where the values come from

@@ -265,6 +265,25 @@ Scenario two_exit_room(int count, bool dynamic, const std::string& name) {
   return s;
 }
 
+Scenario unequal_exit_room(int count, QueueEstimate queue, const std::string& name) {
+  const double wide = 2.4, narrow = 1.2;
+  Scenario s = base(name, "Room 20 m x 20 m, an exit passage mid-wall on each side: west and east 2.4 m, north and "
+                          "south 1.2 m; the crowd in the central 10 m x 10 m may leave by any.");
+  s.geometry.walkable = {rect(0, 0, 20, 20), rect(-2, 10 - wide / 2, 0.1, 10 + wide / 2),
+                         rect(19.9, 10 - wide / 2, 22, 10 + wide / 2), rect(10 - narrow / 2, 19.9, 10 + narrow / 2, 22),
+                         rect(10 - narrow / 2, -2, 10 + narrow / 2, 0.1)};
+  s.geometry.areas = {area("room", AreaKind::Origin, rect(5, 5, 15, 15)),
+                      area("west", AreaKind::Destination, rect(-1.95, 10 - wide / 2 + 0.05, -1.2, 10 + wide / 2 - 0.05)),
+                      area("east", AreaKind::Destination, rect(21.2, 10 - wide / 2 + 0.05, 21.95, 10 + wide / 2 - 0.05)),
+                      area("north", AreaKind::Destination, rect(10 - narrow / 2 + 0.05, 21.2, 10 + narrow / 2 - 0.05, 21.95)),
+                      area("south", AreaKind::Destination, rect(10 - narrow / 2 + 0.05, -1.95, 10 + narrow / 2 - 0.05, -1.2))};
+  DemandGroup g = group("crowd", "room", "west", count);
+  g.destinations = {"west", "east", "north", "south"};
+  s.demand = {g};
+  s.dynamic_potential.queue = queue;
+  return s;
+}
+
 Scenario crowd_path(CrowdPath path, int count, bool dynamic, const std::string& name) {
   const double w = 5.0, start = 40.0;
   // Corner: first arm to x = start + 10 (inner corner at x = start + 5), second arm up to y = w + 14.

@@ -85,6 +85,13 @@ std::string assigned_exit(int room);
 // potential (scenario setting), else by the static shortest-path field. Lines "near" and "far".
 Scenario two_exit_room(int count, bool dynamic, const std::string& name);
 
+// Exits of unequal width: a 20 m × 20 m room with an exit passage (2.1 m long) in the middle of each
+// wall, west and east 2.4 m wide, north and south 1.2 m, exit areas "west", "east", "north", "south" at
+// their ends; `count` pedestrians in the central 10 m × 10 m may leave by any (a destination set).
+// `queue`: the dynamic potential's queue estimate (the crowd walks by the static field unless a run
+// switches the potential on).
+Scenario unequal_exit_room(int count, QueueEstimate queue, const std::string& name);
+
 // RiMEA 15: `count` pedestrians in a 40 m × 5 m start section walk either round a left corner
 // (second arm 5 m wide, 14 m past the inner corner) or along a straight 5 m corridor as long as the
 // corner's inner path ("short") or outer path ("long"); with `dynamic` by the dynamic potential

@@ -31,6 +31,7 @@ VerifySummary run_verification(const VerifyOptions& options) {
       {"rimea-13", one(rimea_13_stair_congestion)},
       {"rimea-15", one(rimea_15_crowd_corner)},     {"rimea-16", one(rimea_16_single_file)},
       {"imo-8", one(imo_8_counterflow)},            {"bottleneck", one(bottleneck_band)},
+      {"exit-widths", one(exits_of_unequal_width)},
   };
   VerifySummary summary;
   Progress progress(options.quick ? "verify --quick" : "verify", static_cast<long>(steps.size()));

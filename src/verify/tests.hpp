@@ -18,6 +18,7 @@ TestResult rimea_6_corner(const TestContext& ctx);         // tests_corner.cpp
 TestResult imo_6_corner(const TestContext& ctx);
 TestResult rimea_15_crowd_corner(const TestContext& ctx);
 TestResult rimea_11_route_choice(const TestContext& ctx);   // tests_route_choice.cpp
+TestResult exits_of_unequal_width(const TestContext& ctx);
 TestResult rimea_4_fundamental_diagram(const TestContext& ctx);  // tests_fundamental.cpp
 TestResult rimea_16_single_file(const TestContext& ctx);   // tests_single_file.cpp
 std::vector<TestResult> rimea_7_imo_7_demographics(const TestContext& ctx);  // tests_demographics.cpp
