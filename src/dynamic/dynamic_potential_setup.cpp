@@ -79,7 +79,8 @@ void label_exits(DynamicPotentialSetup& s, std::span<const Polygon> destinations
     marcher.solve(exit.cells, options, exit.distance);
     for (int idx = 0; idx < n; ++idx) {
       if (std::isfinite(exit.distance[idx])) exit.order.push_back(idx);
-      if (exit.distance[idx] < nearest[idx]) nearest[idx] = exit.distance[idx], s.nearest_exit[idx] = static_cast<int>(s.exits.size()) - 1;
+      if (exit.distance[idx] < nearest[idx])
+        nearest[idx] = exit.distance[idx], s.nearest_exit[idx] = static_cast<int>(s.exits.size()) - 1;
     }
     std::sort(exit.order.begin(), exit.order.end(), [&](int a, int b) {
       return exit.distance[a] != exit.distance[b] ? exit.distance[a] < exit.distance[b] : a < b;

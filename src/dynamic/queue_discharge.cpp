@@ -8,7 +8,8 @@ namespace pedroute {
 
 QueueDischarge::QueueDischarge(const DynamicPotentialSetup& setup)
     : setup_(&setup), choice_(setup.nearest_exit), next_choice_(setup.nearest_exit) {
-  for (const DynamicPotentialSetup::Exit& e : setup.exits) capacity_.push_back(setup.settings.specific_flow * e.width_m);
+  for (const DynamicPotentialSetup::Exit& e : setup.exits)
+    capacity_.push_back(setup.settings.specific_flow * e.width_m);
 }
 
 void QueueDischarge::solve(const CrowdSlowness& crowd, const FastMarchingOptions& options, double v_ref,

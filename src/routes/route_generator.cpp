@@ -90,24 +90,10 @@ class Generator {
     for (const auto& [d, os] : origins_of) {
       const Decision& dec = decisions[d];
       const double t = dec.slice * slice_;
-      std::vector<std::vector<int>> branch_cells;
       for (const auto& branch : dec.branches) {
         const int depth = std::min(area_slices_, dec.slice - 1 - branch.meet_slice);
-        const int lowest = dec.slice - depth;
-        std::vector<char> in_branch(graph.count(), 0);
-        for (int c : branch.components)
-          if (graph.slice[c] >= lowest) in_branch[c] = 1;
-        std::vector<int>& cells = branch_cells.emplace_back();
-        for (int idx = 0; idx < grid_.spec.size(); ++idx) {
-          const int c = graph.component[idx];
-          if (c >= 0 && in_branch[c] && !is_target[idx]) cells.push_back(idx);
-        }
-      }
-      for (std::size_t b = 0; b < dec.branches.size(); ++b) {
-        const auto& branch = dec.branches[b];
-        const int depth = std::min(area_slices_, dec.slice - 1 - branch.meet_slice);
         IntermediateArea area;
-        area.cells = std::move(branch_cells[b]);
+        area.cells = branch_cells(graph, branch, dec.slice - depth, is_target);
         if (area.cells.empty()) continue;
         area.name = next_name();
         area.downstream = target_name;
@@ -120,21 +106,7 @@ class Generator {
         for (int idx = 0; idx < grid_.spec.size(); ++idx)
           sub_region[idx] = (region.empty() || region[idx]) && distance[idx] >= t ? 1 : 0;
         for (int c : area.cells) sub_region[c] = 1;
-        // The distance map to the area as the simulation sees it: from its polygon, sub-cell seeded.
-        std::vector<double> sub_distance;
-        if (!area.polygons.empty()) {
-          const FieldSources src = polygon_sources(grid_, area.polygons.front(), speed_);
-          FastMarchingOptions fm;
-          fm.region = sub_region;
-          fm.speed = speed_;
-          fm.source_values = src.values;
-          sub_distance = fast_marching(grid_, src.cells, fm);
-        } else {
-          FastMarchingOptions fm;
-          fm.region = sub_region;
-          fm.speed = speed_;
-          sub_distance = fast_marching(grid_, area.cells, fm);
-        }
+        const std::vector<double> sub_distance = field_to_area(area, sub_region);
         area.field = DistanceField(grid_.spec, sub_distance);
         const int area_index = static_cast<int>(out_.areas.size());
         const std::vector<int> sub_cells = area.cells;
@@ -165,6 +137,32 @@ class Generator {
   }
 
   void reserve_name(const std::string& name) { taken_.push_back(name); }
+
+  // A branch's cells from slice `lowest` up to its decision, less the target's own.
+  std::vector<int> branch_cells(const SliceGraph& graph, const routes_detail::Branch& branch, int lowest,
+                                const std::vector<char>& is_target) const {
+    std::vector<char> in_branch(graph.count(), 0);
+    for (int c : branch.components)
+      if (graph.slice[c] >= lowest) in_branch[c] = 1;
+    std::vector<int> cells;
+    for (int idx = 0; idx < grid_.spec.size(); ++idx) {
+      const int c = graph.component[idx];
+      if (c >= 0 && in_branch[c] && !is_target[idx]) cells.push_back(idx);
+    }
+    return cells;
+  }
+
+  // The distance map to an area within `region`, as the simulation sees it: from its polygon,
+  // sub-cell seeded (from its cells where it has no outline).
+  std::vector<double> field_to_area(const IntermediateArea& area, const std::vector<std::uint8_t>& region) const {
+    FastMarchingOptions fm;
+    fm.region = region;
+    fm.speed = speed_;
+    if (area.polygons.empty()) return fast_marching(grid_, area.cells, fm);
+    const FieldSources src = polygon_sources(grid_, area.polygons.front(), speed_);
+    fm.source_values = src.values;
+    return fast_marching(grid_, src.cells, fm);
+  }
 
   // Where the band kinds of the following expansions are painted (spec.size() cells).
   void paint_into(std::vector<BandKind>& bands) { bands_ = &bands; }
@@ -220,6 +218,19 @@ int cell_at(const GridSpec& s, Vec2 p) {
   const int i = static_cast<int>(std::floor((p.x - s.x0) / s.h));
   const int j = static_cast<int>(std::floor((p.y - s.y0) / s.h));
   return s.inside(i, j) ? s.index(i, j) : -1;
+}
+
+// The origins (indices into `origins`) whose destination (set) holds `exit`.
+std::vector<int> origins_ending_at(const std::vector<std::pair<std::string, std::vector<std::string>>>& pairs,
+                                   const std::vector<Origin>& origins, const std::string& exit) {
+  std::vector<int> ids;
+  for (std::size_t o = 0; o < origins.size(); ++o)
+    if (std::any_of(pairs.begin(), pairs.end(), [&](const auto& pair) {
+          const auto& [origin, set] = pair;
+          return origin == origins[o].name && std::find(set.begin(), set.end(), exit) != set.end();
+        }))
+      ids.push_back(static_cast<int>(o));
+  return ids;
 }
 
 // A route from the origin along `seq` (area indices in walking order) to `exit`, with its geodesic
@@ -352,13 +363,7 @@ RouteSet generate_routes(const Geometry& geometry, const Grid& grid, const Route
   // sequences[e][o]: intermediate-area sequences from origin o to exit e.
   std::vector<std::map<int, Sequences>> sequences(exits.size());
   for (std::size_t e = 0; e < exits.size(); ++e) {
-    std::vector<int> ids;
-    for (std::size_t o = 0; o < origins.size(); ++o)
-      if (std::any_of(pairs.begin(), pairs.end(), [&](const auto& pair) {
-            return pair.first == origins[o].name &&
-                   std::find(pair.second.begin(), pair.second.end(), exits[e]) != pair.second.end();
-          }))
-        ids.push_back(static_cast<int>(o));
+    const std::vector<int> ids = origins_ending_at(pairs, origins, exits[e]);
     DestinationField& d = out.destinations[e];
     const std::span<const double> v = d.field.values();
     generator.paint_into(d.bands);

@@ -272,11 +272,14 @@ Scenario unequal_exit_room(int count, QueueEstimate queue, const std::string& na
   s.geometry.walkable = {rect(0, 0, 20, 20), rect(-2, 10 - wide / 2, 0.1, 10 + wide / 2),
                          rect(19.9, 10 - wide / 2, 22, 10 + wide / 2), rect(10 - narrow / 2, 19.9, 10 + narrow / 2, 22),
                          rect(10 - narrow / 2, -2, 10 + narrow / 2, 0.1)};
+  // Exit areas keep 0.05 m from the passages' walls.
+  const double w0 = 10 - wide / 2 + 0.05, w1 = 10 + wide / 2 - 0.05;
+  const double n0 = 10 - narrow / 2 + 0.05, n1 = 10 + narrow / 2 - 0.05;
   s.geometry.areas = {area("room", AreaKind::Origin, rect(5, 5, 15, 15)),
-                      area("west", AreaKind::Destination, rect(-1.95, 10 - wide / 2 + 0.05, -1.2, 10 + wide / 2 - 0.05)),
-                      area("east", AreaKind::Destination, rect(21.2, 10 - wide / 2 + 0.05, 21.95, 10 + wide / 2 - 0.05)),
-                      area("north", AreaKind::Destination, rect(10 - narrow / 2 + 0.05, 21.2, 10 + narrow / 2 - 0.05, 21.95)),
-                      area("south", AreaKind::Destination, rect(10 - narrow / 2 + 0.05, -1.95, 10 + narrow / 2 - 0.05, -1.2))};
+                      area("west", AreaKind::Destination, rect(-1.95, w0, -1.2, w1)),
+                      area("east", AreaKind::Destination, rect(21.2, w0, 21.95, w1)),
+                      area("north", AreaKind::Destination, rect(n0, 21.2, n1, 21.95)),
+                      area("south", AreaKind::Destination, rect(n0, -1.95, n1, -1.2))};
   DemandGroup g = group("crowd", "room", "west", count);
   g.destinations = {"west", "east", "north", "south"};
   s.demand = {g};

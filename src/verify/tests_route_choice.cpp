@@ -120,7 +120,8 @@ TestResult exits_of_unequal_width(const TestContext& ctx) {
   r.notes.push_back(fmt::format("share through the wide exits: nearest exit {:.3f}, dynamic potential {:.3f} (reference) "
                                 "and {:.3f} (capacity estimate), equilibrium {:.3f} ({})",
                                 by_nearest, by_reference, by_capacity, equilibrium, how));
-  r.checks.push_back(make_check("capacity estimate's share minus the equilibrium's", by_capacity - equilibrium, -0.1, 0.1, ""));
+  r.checks.push_back(
+      make_check("capacity estimate's share minus the equilibrium's", by_capacity - equilibrium, -0.1, 0.1, ""));
   r.verdict = verdict_of(r.checks);
   return r;
 }
