@@ -1,4 +1,4 @@
-// pedroute verify [--quick] [--threads N] [--model FILE] --out DIR
+// pedroute verify [--quick] [--threads N] [--model FILE] [--dynamic-potential] --out DIR
 // The verification tests of RiMEA and IMO MSC.1/Circ.1533 (docs/verification.md): scenarios,
 // figures, results.json, report.md and report.html in DIR. Exit status 0 when every applicable test
 // passes, 1 when any fails, 2 for bad arguments.
@@ -18,6 +18,7 @@ void add_verify_command(CLI::App& app) {
     std::string out;
     int threads = 0;
     bool quick = false;
+    bool dynamic_potential = false;
     std::string model;
   };
   auto args = std::make_shared<Args>();
@@ -26,12 +27,15 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "threads (0: all cores; results do not depend on it)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quick", args->quick, "fewer seeds and densities (what CI runs)");
+  cmd->add_flag("--dynamic-potential", args->dynamic_potential,
+                "every test's scenario walks by the dynamic potential (as if it were the default navigation)");
   cmd->add_option("--model", args->model,
                   "run every test with the \"model\" section of this scenario file (parameters, radii, time step; "
                   "the tests keep their own populations)");
   cmd->callback([args] {
     verify::VerifyOptions options;
     options.quick = args->quick;
+    options.dynamic_potential = args->dynamic_potential;
     options.threads = thread_count(args->threads);
     options.out = args->out;
     if (!args->model.empty()) {  // read before anything is written: a bad file leaves no output

@@ -25,6 +25,7 @@ World TestContext::scenario(const std::string& name, const Scenario& scenario, s
   const std::filesystem::path path = options_.out / relative;
   Scenario written = scenario;
   if (options_.model) apply_model(*options_.model, written);
+  if (options_.dynamic_potential) written.dynamic_potential.enabled = true;
   write_file_atomically(path, scenario_to_json(written));
   scenarios.push_back(relative);
   return build_world(load_scenario(path));

@@ -24,6 +24,9 @@ struct VerifyOptions {
   // per-type radii and parameters); nullopt: the defaults. The tests' populations (free speeds) are their own.
   std::optional<ModelSettings> model;
   std::filesystem::path model_file;  // where `model` came from, for the report
+  // --dynamic-potential: every test's scenario walks by the dynamic potential (what the tests give if
+  // it were the navigation of groups without routes).
+  bool dynamic_potential = false;
   // Set from outside (Python's Ctrl-C): the run stops before the next test, no report written.
   const std::atomic<bool>* stop = nullptr;
 };

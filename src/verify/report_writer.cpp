@@ -42,6 +42,7 @@ void write_verification_report(const VerifyOptions& options, const VerifySummary
   const std::string model = options.model ? options.model_file.string() : std::string("defaults");
   const json root = {{"mode", options.quick ? "quick" : "full"},
                      {"model", model},
+                     {"navigation", options.dynamic_potential ? "dynamic potential" : "as each test sets it"},
                      {"passed", summary.passed},
                      {"failed", summary.failed},
                      {"not_applicable", summary.not_applicable},
@@ -58,6 +59,9 @@ void write_verification_report(const VerifyOptions& options, const VerifySummary
                                                "every test keeps its own population). Its settings are in each scenario.",
                                                options.model_file.string())
                                  : std::string("Model: the defaults (the viswalk preset, docs/simulation.md)."));
+  if (options.dynamic_potential)
+    report.paragraph("Navigation: every scenario walks by the dynamic potential (`--dynamic-potential`), whatever its "
+                     "test sets.");
   std::vector<std::vector<std::string>> rows;
   for (const TestResult& r : summary.results)
     rows.push_back({r.id, r.guideline, r.title, to_string(r.verdict)});

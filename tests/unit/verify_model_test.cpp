@@ -153,3 +153,25 @@ TEST(VerifyModel, BadModelFilesStopAtTheirPointer) {
 
 }  // namespace
 }  // namespace pedroute::verify
+
+namespace pedroute::verify {
+namespace {
+
+// `pedroute verify --dynamic-potential`: every scenario a test writes (and so runs and reruns) walks by
+// the dynamic potential; without the flag the test's own setting stands.
+TEST(VerifyNavigation, DynamicPotentialFlagSwitchesEveryWrittenScenario) {
+  for (const bool flag : {false, true}) {
+    VerifyOptions options;
+    options.out = std::filesystem::temp_directory_path() / (flag ? "pedroute_verify_dp_on" : "pedroute_verify_dp_off");
+    options.dynamic_potential = flag;
+    const TestContext ctx(options);
+    std::vector<std::string> files;
+    const World world = ctx.scenario("corridor", straight_corridor(40.0, 2.0, 1.33, "corridor"), files);
+    EXPECT_EQ(world.input.dynamic_potential.enabled, flag);
+    ASSERT_EQ(files.size(), 1u);
+    EXPECT_EQ(load_scenario(options.out / files.front()).dynamic_potential.enabled, flag);
+  }
+}
+
+}  // namespace
+}  // namespace pedroute::verify
