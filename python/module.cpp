@@ -353,8 +353,8 @@ PYBIND11_MODULE(pedroute, m) {
         "{field: array}} from runs.csv, 'assignment': {start: ...} from assignment_*.json, 'out': the directory or None}. "
         "Ctrl-C stops it after the runs in flight (KeyboardInterrupt).");
   m.def("verify", &pedroute::python::verify, py::arg("out") = py::none(), py::arg("quick") = false,
-        py::arg("model") = py::none(), py::arg("threads") = 0,
-        "The verification suite of `pedroute verify [--quick] [--model FILE]` (RiMEA, IMO MSC.1/Circ.1533, the "
+        py::arg("model") = py::none(), py::arg("threads") = 0, py::arg("dynamic_potential") = false,
+        "The verification suite of `pedroute verify [--quick] [--model FILE] [--dynamic-potential]` (RiMEA, IMO MSC.1/Circ.1533, the "
         "bottleneck band; docs/verification.md), written to `out` (a temporary directory when None). model: None, a "
         "scenario or model file's path, or its dict (only its 'model' section is read). Returns {'results': "
         "results.json as a dict, 'passed', 'failed', 'not_applicable', 'out': the directory or None}; failed tests "

@@ -111,8 +111,9 @@ def verify(
     quick: bool = False,
     model: Optional[str | os.PathLike[str] | dict[str, Any]] = None,
     threads: int = 0,
+    dynamic_potential: bool = False,
 ) -> dict[str, Any]:
-    """`pedroute verify [--quick] [--model]` into `out` (temporary when None): {'results': results.json as a dict,
+    """`pedroute verify [--quick] [--model] [--dynamic-potential]` into `out` (temporary when None): {'results': results.json as a dict,
     'passed': int, 'failed': int, 'not_applicable': int, 'out': str | None}. Ctrl-C raises KeyboardInterrupt."""
 
 def study(

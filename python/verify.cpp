@@ -14,10 +14,11 @@ namespace pedroute::python {
 
 namespace py = pybind11;
 
-py::dict verify(const py::object& out, bool quick, const py::object& model, int threads) {
+py::dict verify(const py::object& out, bool quick, const py::object& model, int threads, bool dynamic_potential) {
   if (threads < 0) throw py::value_error("verify: threads must be >= 0 (0: all cores)");
   verify::VerifyOptions options;
   options.quick = quick;
+  options.dynamic_potential = dynamic_potential;
   options.threads = thread_count(threads);
   if (py::isinstance<py::dict>(model)) {  // parsed before anything runs or is written
     options.model = parse_model_section(json_dumps(model), "<dict>");

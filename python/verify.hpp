@@ -12,6 +12,7 @@ namespace pedroute::python {
 // its dict; only its "model" section is read, before anything runs (ScenarioError with pointer).
 // Returns {'results': results.json as a dict, 'passed', 'failed', 'not_applicable', 'out'}; a failed
 // test is a result, not an exception.
-pybind11::dict verify(const pybind11::object& out, bool quick, const pybind11::object& model, int threads);
+pybind11::dict verify(const pybind11::object& out, bool quick, const pybind11::object& model, int threads,
+                      bool dynamic_potential);
 
 }  // namespace pedroute::python
