@@ -69,14 +69,14 @@ TestResult imo_4_exit_flow(const TestContext& ctx) {
 TestResult bottleneck_band(const TestContext& ctx) {
   TestResult r;
   r.id = "bottleneck";
-  r.guideline = "pedroute (issue #10): bottleneck band";
+  r.guideline = "pedroute: bottleneck band";
   r.title = "Specific flow of a room emptied through one door";
   const std::vector<double> widths = {0.8, 1.2, 1.6, 2.0, 2.4};
   const int seeds = ctx.seeds(1, 5), count = 150;
   r.layout = fmt::format("Room 8 m deep x 10 m wide, one door (widths {} m) centred in a 0.3 m wall, {} pedestrians; "
                          "two populations: IMO men and women 30-50 (50/50) and Weidmann free speeds (1.34 +- 0.26 "
                          "m/s); {} seed(s) each.", fmt::join(widths, ", "), count, seeds);
-  r.criterion = "Ours (the project's band, issue #10): steady specific flow (10th-90th percentile crossings) per metre "
+  r.criterion = "Ours (the project's band): steady specific flow (10th-90th percentile crossings) per metre "
                 "of door within 1.15-1.6 P/(m s) for the IMO 30-50 mix and 1.4-2.0 P/(m s) for Weidmann speeds, "
                 "for every width 0.8-2.4 m. Empirical bottleneck flows of young adults cluster at 1.4-2.0 P/(m s) "
                 "(Seyfried et al. 2009; Kretz et al. 2006; Liddle et al. 2011); the slower IMO population's band is "

@@ -30,7 +30,7 @@ TestResult rimea_4_fundamental_diagram(const TestContext& ctx) {
   r.criterion = "Guideline: the model reproduces the fundamental diagram (speed falls with density). Our numeric "
                 "check: the speed falls from each density to the next, and for every set density from 0.5 to 4 P/m2 "
                 "lies within +-30 % of Weidmann (1993) at the density measured (the band of the project's validation "
-                "test and issue #10, docs/simulation.md). Densities that cannot be placed are reported, not checked. "
+                "test, docs/simulation.md). Densities that cannot be placed are reported, not checked. "
                 "Shown beside it, not judged: the speed band of a corridor experiment (Juelich UO, Zhang et al. "
                 "2011, corridor 1.8 m wide; docs/data/uo-corridor-band.csv).";
   Series measured{"measured", {}, {}, false, 0}, ref{"Weidmann (1993)", {}, {}, false, 1},

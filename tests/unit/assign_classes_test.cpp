@@ -1,4 +1,4 @@
-// Multi-class and time-sliced assignment, building blocks (issue #13 items 3–4): slice merging,
+// Multi-class and time-sliced assignment, building blocks: slice merging,
 // class formation, per-class costs from a hand-made run, the flow-weighted gap, routes per class in
 // the run options, and the driver applying each class's update on its own.
 #include <gtest/gtest.h>

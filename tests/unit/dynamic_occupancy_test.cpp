@@ -1,4 +1,4 @@
-// The dynamic potential's occupancy keeps g's meaning (issue #11): a dense group is a solid
+// The dynamic potential's occupancy keeps g's meaning: a dense group is a solid
 // obstacle of slowness 1 + g, so crossing a standing block across a corridor costs g seconds per
 // metre of block more than the empty corridor, whatever the cell size; a moving block costs
 // g(1 − h) walking to the goal and g(1 + h) walking against it (spec §7; Kretz et al. 2011).

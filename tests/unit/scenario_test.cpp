@@ -655,7 +655,7 @@ TEST(ValidateCommand, MissingFileExitsTwo) {
 namespace pedroute {
 namespace {
 
-// Issue #13: destination sets, flow periods and timetables in the file format.
+// Destination sets, flow periods and timetables in the file format.
 json two_exits() {
   json j = base();
   j["geometry"]["areas"].push_back({{"name", "d2"}, {"kind", "destination"}, {"polygon", rect(0, 3.5, 2, 4)}});

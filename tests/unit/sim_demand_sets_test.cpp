@@ -1,5 +1,5 @@
 // Destination sets (a group leaves by any of several exits) and demand over time (piecewise flows,
-// timetabled batches that wait for room): issue #13 items 1–2.
+// timetabled batches that wait for room).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Initial placement up to the packing limit (issue #10, item 3): count groups at 4.5 P/m² (default
+// Initial placement up to the packing limit: count groups at 4.5 P/m² (default
 // radii) and 6 P/m² (radii 0.18-0.20 m) in a room with a door, above random sequential adsorption's
 // ~3.4 P/m². Checked against geometry directly (point in polygon, brute-force distances to every
 // wall segment and every other body), not against the placement code's own grids.

@@ -1,4 +1,4 @@
-// Multi-class and time-sliced assignment with the real simulator (issue #13 items 3, 4, 7): exit
+// Multi-class and time-sliced assignment with the real simulator: exit
 // choice between two doors (equal: an even split; one twice as wide: its share in the issue's band
 // 0.6–0.75, the capacity ratio 2/3 when door flow is proportional to width), flow demand on the
 // two-corridor toy, two groups assigned together, and departure-time slices under a flow that is
