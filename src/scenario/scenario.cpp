@@ -517,6 +517,9 @@ DynamicPotentialSettings parse_dynamic(const Parser& P, const json& j, const std
       if (q == queue_estimate_name(x)) d.queue = x;
   }
   P.opt(j, ptr, "specific_flow", d.specific_flow, {0.0, 10.0, true, false});
+  // The capacity estimate counts the people ahead from the density the kernel spreads them into.
+  if (d.queue == QueueEstimate::Capacity && d.occupancy != Occupancy::Density)
+    P.fail(join(ptr, "queue"), "the capacity estimate needs occupancy 'density' (it counts the people on each cell)");
   return d;
 }
 

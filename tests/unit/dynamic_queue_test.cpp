@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "../support/dynamic_test_support.hpp"
+#include "scenario/scenario.hpp"
 
 namespace pedroute {
 namespace {
@@ -98,6 +99,21 @@ TEST(DynamicQueue, ExitWidthIsThePassagesWidth) {
     const DynamicPotentialSetup setup = dynamic_potential_setup(room.geometry, room.exit, settings, GridSettings{});
     ASSERT_EQ(setup.exits.size(), 1u);
     EXPECT_NEAR(setup.exits[0].width_m, width, settings.cell_size + 1e-9) << width;
+  }
+}
+
+TEST(DynamicQueue, CapacityEstimateWithABodyDiscRuleIsRejectedAtItsPointer) {
+  const char* text = R"({"geometry": {"walkable": [[[0, 0], [10, 0], [10, 6], [0, 6]]],
+    "areas": [{"name": "o", "kind": "origin", "polygon": [[0, 0], [2, 0], [2, 6], [0, 6]]},
+              {"name": "d", "kind": "destination", "polygon": [[9, 0], [10, 0], [10, 6], [9, 6]]}]},
+    "demand": [{"origin": "o", "destination": "d", "count": 5}],
+    "dynamic_potential": {"queue": "capacity", "occupancy": "body-centre"}})";
+  try {
+    parse_scenario(text, "in.json");
+    FAIL() << "accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dynamic_potential/queue"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("density"), std::string::npos) << e.what();
   }
 }
 
