@@ -118,13 +118,15 @@ void render_routes(const std::filesystem::path& path, const Scenario& scenario, 
                                                      {"split band", band_colour(0.6)},
                                                      {"merging band", band_colour(1.0)},
                                                      {"intermediate destination", {0.05, 0.10, 0.45, 1}}};
-  // Longest first, so that the shortest route's line lies on top where routes share a path.
+  // Longest first, so that the shortest route's line lies on top where routes share a path; each as
+  // the simulation walks it.
+  const std::vector<DistanceField> walked = walked_fields(routes, grid);
   const std::size_t n = routes.routes.size();
   for (std::size_t k = n; k-- > 0;) {
     const Route& r = routes.routes[k];
     if (!shows_route(r)) continue;
     if (const Area* origin = geometry.find_area(r.origin))
-      canvas.polyline(trace_route(routes, r, origin_start(geometry, grid, *origin), 0.1),
+      canvas.polyline(walk_route(routes, walked, r, origin_start(geometry, grid, *origin), 0.1),
                       kRouteColours[k % std::size(kRouteColours)], 2.5);
   }
   for (std::size_t k = 0; k < n; ++k) {

@@ -311,6 +311,7 @@ RouteSet generate_routes(const Geometry& geometry, const Grid& grid, const Route
   out.spec = grid.spec;
   out.bands.assign(grid.spec.size(), BandKind::None);
   out.band_width_m = settings.band_width_m;
+  out.speed.assign(options.speed.begin(), options.speed.end());
   // A slice must be thicker than the largest step of the distance map between neighbouring cells
   // (h / F) with a margin, or it falls apart into 4-disconnected pieces where it crosses the grid
   // obliquely or hugs a slow wall, and the pieces look like alternatives (docs/routes.md).
@@ -427,6 +428,27 @@ std::vector<Vec2> trace_route(const RouteSet& routes, const Route& route, Vec2 s
       targets.push_back({&a->field, a->cells});
       continue;
     }
+    for (const auto& d : routes.destinations)
+      if (d.name == name) targets.push_back({&d.field, d.cells});
+  }
+  return trace_path(start, targets, step_m);
+}
+
+std::vector<DistanceField> walked_fields(const RouteSet& routes, const Grid& grid) {
+  FastMarchingOptions fm;
+  fm.speed = routes.speed;
+  std::vector<DistanceField> fields;
+  for (const IntermediateArea& a : routes.areas)
+    fields.push_back(a.polygons.empty() ? a.field : distance_to(grid, a.polygons.front(), fm));
+  return fields;
+}
+
+std::vector<Vec2> walk_route(const RouteSet& routes, std::span<const DistanceField> walked, const Route& route,
+                             Vec2 start, double step_m) {
+  std::vector<TraceTarget> targets;
+  for (const std::string& name : route.areas) {
+    for (std::size_t a = 0; a < routes.areas.size(); ++a)
+      if (routes.areas[a].name == name) targets.push_back({&walked[a], routes.areas[a].cells});
     for (const auto& d : routes.destinations)
       if (d.name == name) targets.push_back({&d.field, d.cells});
   }

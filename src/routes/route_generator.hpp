@@ -61,6 +61,7 @@ struct RouteSet {
   std::vector<BandKind> bands;   // per cell (spec.size()): the highest kind over the destinations' searches
   double band_width_m = 0.0;     // Δ used
   double slice_m = 0.0;          // δ used: max(settings.slice_m, 1.5 h / min speed), docs/routes.md
+  std::vector<double> speed;     // F per cell the maps were cut on (options.speed); empty: F = 1
 
   const IntermediateArea* find_area(const std::string& name) const;
   const DistanceField* field_to(const std::string& target) const;  // an area's or destination's field
@@ -88,6 +89,15 @@ RouteSet generate_routes(const Geometry& geometry, const Grid& grid, const Route
 // The path a pedestrian walking in the direction of the shortest path takes along `route` from `start`:
 // follows −∇ of each target's field in turn, switching when the current area's cells are reached.
 std::vector<Vec2> trace_route(const RouteSet& routes, const Route& route, Vec2 start, double step_m = 0.05);
+
+// The distance maps the simulation walks the route set's intermediate areas by (in the order of
+// routes.areas): unrestricted, seeded from each area's polygon with the set's speed, as build_world's
+// target fields are. The generator's own maps (IntermediateArea::field) are restricted to the region
+// upstream of each decision, which is what cuts the areas but not what a pedestrian sees.
+std::vector<DistanceField> walked_fields(const RouteSet& routes, const Grid& grid);
+// The path along `route` on those maps (then the destination's), switching as trace_route does.
+std::vector<Vec2> walk_route(const RouteSet& routes, std::span<const DistanceField> walked, const Route& route,
+                             Vec2 start, double step_m = 0.05);
 
 // Where a route's walk from an origin starts for pictures and checks: the centroid of the origin's
 // cells, or the cell centre nearest to it where the centroid is not walkable.

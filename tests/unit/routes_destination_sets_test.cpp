@@ -128,14 +128,15 @@ bool enclose_an_obstacle(const Geometry& g, const std::vector<Vec2>& a, const st
   return false;
 }
 
-void expect_routes_to_one_exit_go_round_obstacles(const Geometry& g, const RouteSet& r) {
-  const Grid grid = rasterise(g, 0.15);
+// Two routes to one exit, walked as the simulation walks them (walked_fields), enclose an obstacle.
+void expect_routes_to_one_exit_go_round_obstacles(const Geometry& g, const Grid& grid, const RouteSet& r) {
+  const std::vector<DistanceField> walked = walked_fields(r, grid);
   for (std::size_t i = 0; i < r.routes.size(); ++i)
     for (std::size_t j = i + 1; j < r.routes.size(); ++j) {
       const Route &a = r.routes[i], &b = r.routes[j];
       if (a.origin != b.origin || a.destination != b.destination) continue;
       const Vec2 start = origin_start(g, grid, *g.find_area(a.origin));
-      EXPECT_TRUE(enclose_an_obstacle(g, trace_route(r, a, start), trace_route(r, b, start)))
+      EXPECT_TRUE(enclose_an_obstacle(g, walk_route(r, walked, a, start), walk_route(r, walked, b, start)))
           << a.name << " and " << b.name << " to " << a.destination;
     }
 }
@@ -149,7 +150,7 @@ TEST(RoutesDestinationSet, PillarInFrontOfOneExitAddsTheWayRoundIt) {
   std::map<std::string, int> per_exit = routes_per_exit(r);
   EXPECT_EQ(per_exit["east"], 2);
   for (const char* exit : {"west", "north", "south"}) EXPECT_EQ(per_exit[exit], 1) << exit;
-  expect_routes_to_one_exit_go_round_obstacles(g, r);
+  expect_routes_to_one_exit_go_round_obstacles(g, rasterise(g, 0.15), r);
 }
 
 // A corridor whose far exit lies behind a near one spanning the corridor: whoever walks to the far
@@ -163,9 +164,8 @@ TEST(RoutesDestinationSet, ExitBehindAnotherExitIsNoRouteOfItsOwn) {
 
 std::filesystem::path source(const char* path) { return std::filesystem::path(PEDROUTE_SOURCE_DIR) / path; }
 
-// The shipped cases with destination sets: every exit of a set is reached by a route, and the open
-// hall has one route per exit. (The station's long ways round its block are not checked for
-// enclosing it: docs/routes.md, "Open problems".)
+// The shipped cases with destination sets: every exit of a set is reached by a route, the open hall
+// has one route per exit, and the station's two routes to a platform go round its block on either side.
 TEST(RoutesDestinationSet, ShippedCases) {
   for (const char* file : {"cases/hall-four-exits/scenario.json", "cases/station-concourse/scenario.json"}) {
     SCOPED_TRACE(file);
@@ -176,6 +176,7 @@ TEST(RoutesDestinationSet, ShippedCases) {
         EXPECT_TRUE(std::any_of(generated.routes.routes.begin(), generated.routes.routes.end(),
                                 [&](const Route& r) { return r.origin == d.origin && r.destination == exit; }))
             << d.origin << " -> " << exit;
+    expect_routes_to_one_exit_go_round_obstacles(sc.geometry, generated.grid, generated.routes);
   }
   const Scenario hall = load_scenario(source("cases/hall-four-exits/scenario.json"));
   EXPECT_EQ(with_generated_routes(hall, hall.routes, false).routes.routes.size(), 4u);
