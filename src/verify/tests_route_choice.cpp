@@ -62,9 +62,18 @@ double wide_share(const World& world, const RunResult& run) {
   return arrived > 0 ? static_cast<double>(wide) / arrived : 0.0;
 }
 
-double mean_wide_share(const TestContext& ctx, const World& world, int seeds) {
+// Mean over the seeds; seed 1's paths drawn into `figure` (DIR/figures).
+double mean_wide_share(const TestContext& ctx, const World& world, int seeds, const std::string& figure,
+                       const std::string& title) {
   double sum = 0.0;
-  for (int seed = 1; seed <= seeds; ++seed) sum += wide_share(world, ctx.run(world, static_cast<std::uint64_t>(seed)));
+  PathRecorder paths(10);
+  std::vector<int> groups;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const RunResult run = ctx.run(world, static_cast<std::uint64_t>(seed), seed == 1 ? &paths : nullptr);
+    sum += wide_share(world, run);
+    if (seed == 1) groups = groups_of(run);
+  }
+  render_paths(ctx.figure_path(figure), world.input.geometry, paths.paths(), groups, title);
   return sum / seeds;
 }
 
@@ -114,9 +123,14 @@ TestResult exits_of_unequal_width(const TestContext& ctx) {
   const World capacity = ctx.scenario(with_potential.name, with_potential, r.scenarios);
   std::string how;
   const double equilibrium = equilibrium_wide_share(ctx, room, r.scenarios, how);
-  const double by_nearest = mean_wide_share(ctx, nearest, seeds);
-  const double by_reference = mean_wide_share(ctx, reference, seeds);
-  const double by_capacity = mean_wide_share(ctx, capacity, seeds);
+  const double by_nearest = mean_wide_share(ctx, nearest, seeds, "exit-widths-nearest.png",
+                                            "exit-widths: nearest exit, paths (seed 1)");
+  const double by_reference = mean_wide_share(ctx, reference, seeds, "exit-widths-reference.png",
+                                              "exit-widths: dynamic potential as defined, paths (seed 1)");
+  const double by_capacity = mean_wide_share(ctx, capacity, seeds, "exit-widths-capacity.png",
+                                             "exit-widths: dynamic potential, capacity estimate, paths (seed 1)");
+  for (const char* f : {"exit-widths-nearest.png", "exit-widths-reference.png", "exit-widths-capacity.png"})
+    r.figures.push_back(TestContext::figure_ref(f));
   r.notes.push_back(fmt::format("share through the wide exits: nearest exit {:.3f}, dynamic potential {:.3f} (reference) "
                                 "and {:.3f} (capacity estimate), equilibrium {:.3f} ({})",
                                 by_nearest, by_reference, by_capacity, equilibrium, how));

@@ -58,7 +58,7 @@ TEST(VerifyCli, QuickRunReportsEveryTestConsistently) {
   EXPECT_EQ(results["mode"], "quick");
 
   // Every numbered test of both guidelines (RiMEA 1–16, IMO 1–11) and the bottleneck band, once each.
-  std::set<std::string> expected = {"bottleneck"};
+  std::set<std::string> expected = {"bottleneck", "exit-widths"};
   for (int k = 1; k <= 16; ++k) expected.insert("rimea-" + std::to_string(k));
   for (int k = 1; k <= 11; ++k) expected.insert("imo-" + std::to_string(k));
   // No test fails: a model change that fails any guideline test must not land unnoticed. rimea-16, the
