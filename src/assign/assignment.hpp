@@ -37,6 +37,9 @@ struct MethodParameters {
   // every route always has a measured cost and can gain share. The seed method uses 0 (Eq. 1 as is).
   int min_pedestrians_per_route = 1;
   int consecutive_gap_iterations = 2;  // better methods stop after this many iterations with gap ≤ tol
+  // Better methods with R ≥ 2: only the part of a route's excess beyond gap_noise_z standard errors
+  // of the difference counts towards the stop (significant_gap.hpp). The seed method ignores it.
+  double gap_noise_z = 2.0;
   bool common_random_numbers = true;   // replication r uses the same seed in every iteration
 };
 
@@ -50,6 +53,9 @@ struct IterationRecord {
   double overall_mean_s = 0.0;              // pooled mean over all arrived pedestrians
   double spread_s = 0.0;                    // max − min of mean times over loaded routes
   double relative_gap = 0.0;                // Σ f(t − t_min) / Σ f·t over loaded routes
+  std::vector<double> standard_error_s;     // per route, of the pooled mean from the replications' spread; NaN if unknown
+  double significant_gap = 0.0;             // the gap beyond its noise (significant_gap.hpp); = relative_gap for R = 1
+  double noise_floor = 0.0;                 // the raw gap noise alone could produce (z SEs); NaN for R = 1
   double mean_global_s = 0.0;               // mean over replications
   double last_arrival_s = 0.0;              // mean over replications
   int runs = 0;                             // simulations so far (iteration·R)

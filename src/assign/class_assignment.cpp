@@ -9,6 +9,9 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <fmt/format.h>
+
+#include "assign/significant_gap.hpp"
 #include "distributed/ranks.hpp"
 
 namespace pedroute {
@@ -34,7 +37,7 @@ std::vector<RouteCosts> decode_costs(WireReader& r) {
 }
 
 // The class's record of iteration k from its replications (pooled in index order).
-IterationRecord class_record(int k, int R, const std::vector<double>& shares, std::vector<int> counts,
+IterationRecord class_record(int k, int R, double z, const std::vector<double>& shares, std::vector<int> counts,
                              const std::vector<RouteCosts>& runs) {
   const int n_routes = static_cast<int>(shares.size());
   IterationRecord rec;
@@ -56,13 +59,17 @@ IterationRecord class_record(int k, int R, const std::vector<double>& shares, st
   rec.overall_mean_s = arrived > 0 ? sum / static_cast<double>(arrived) : kNaN;
   rec.spread_s = travel_time_spread(rec.counts, rec.mean_travel_time_s);
   rec.relative_gap = relative_gap(rec.counts, rec.mean_travel_time_s);
+  rec.standard_error_s = route_standard_errors(runs, n_routes);
+  const GapMeasures g = gap_measures({gap_terms(rec.counts, rec.mean_travel_time_s, rec.standard_error_s, z)});
+  rec.significant_gap = g.significant;
+  rec.noise_floor = g.noise_floor;
   rec.mean_global_s = pooled.mean_global_s;
   rec.last_arrival_s = pooled.last_arrival_s;
   rec.runs = k * R;
   return rec;
 }
 
-// Gap, overall mean and globals of the classes `which` of one iteration.
+// Gap of the classes `which` of one iteration.
 double gap_of(const std::vector<IterationRecord>& classes, const std::vector<int>& which) {
   std::vector<std::vector<int>> counts;
   std::vector<std::vector<double>> times;
@@ -71,6 +78,57 @@ double gap_of(const std::vector<IterationRecord>& classes, const std::vector<int
     times.push_back(classes[c].mean_travel_time_s);
   }
   return classes_relative_gap(counts, times);
+}
+
+// The iteration's record over all classes: each class's record, then the aggregates.
+ClassIterationRecord iteration_record(int k, int R, double z, const std::vector<std::vector<double>>& shares,
+                                      const std::vector<std::vector<int>>& counts,
+                                      const std::vector<std::vector<RouteCosts>>& runs,
+                                      const std::vector<std::vector<int>>& classes_of_group) {
+  const int n_classes = static_cast<int>(shares.size());
+  ClassIterationRecord rec;
+  rec.iteration = k;
+  rec.runs = k * R;
+  std::vector<GapTerms> terms;
+  std::vector<int> all_classes;
+  for (int c = 0; c < n_classes; ++c) {
+    std::vector<RouteCosts> of_class;
+    for (const std::vector<RouteCosts>& r : runs) {
+      if (static_cast<int>(r.size()) != n_classes)
+        throw std::invalid_argument("assignment: a run returned the wrong number of classes");
+      of_class.push_back(r[c]);
+    }
+    rec.classes.push_back(class_record(k, R, z, shares[c], counts[c], of_class));
+    const IterationRecord& cr = rec.classes.back();
+    terms.push_back(gap_terms(cr.counts, cr.mean_travel_time_s, cr.standard_error_s, z));
+    all_classes.push_back(c);
+  }
+  double sum = 0.0;
+  long arrived = 0;
+  for (const IterationRecord& cr : rec.classes) {
+    for (std::size_t r = 0; r < cr.arrived.size(); ++r) {
+      if (!known(cr.mean_travel_time_s[r])) continue;
+      sum += cr.mean_travel_time_s[r] * cr.arrived[r];
+      arrived += cr.arrived[r];
+    }
+  }
+  rec.overall_mean_s = arrived > 0 ? sum / static_cast<double>(arrived) : kNaN;
+  rec.relative_gap = gap_of(rec.classes, all_classes);
+  const GapMeasures g = gap_measures(terms);
+  rec.significant_gap = g.significant;
+  rec.noise_floor = g.noise_floor;
+  for (const std::vector<int>& which : classes_of_group) rec.group_gap.push_back(gap_of(rec.classes, which));
+  rec.mean_global_s = rec.classes.front().mean_global_s;
+  rec.last_arrival_s = rec.classes.front().last_arrival_s;
+  return rec;
+}
+
+// Why a better method stopped with R ≥ 2, with the size of the noise it stopped within.
+std::string within_noise_reason(const ClassIterationRecord& rec, double z) {
+  return fmt::format(
+      "relative gap within its noise (significant gap ≤ gap_tolerance, z = {:g}; raw gap {:.4f}, noise floor {:.4f}) "
+      "in consecutive iterations",
+      z, rec.relative_gap, rec.noise_floor);
 }
 
 }  // namespace
@@ -142,9 +200,6 @@ ClassAssignmentResult assign_classes(const AssignmentSettings& settings, const s
     result.class_pedestrians.push_back(d.pedestrians);
     shares.push_back(floor_shares(d.initial, static_cast<double>(min_count) / d.pedestrians));
   }
-  std::vector<int> all_classes(n_classes);
-  for (int c = 0; c < n_classes; ++c) all_classes[c] = c;
-
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
   const Ranks ranks = world_ranks();
   std::vector<MethodState> state(n_classes);
@@ -166,32 +221,8 @@ ClassAssignmentResult assign_classes(const AssignmentSettings& settings, const s
     });
     share_results<std::vector<RouteCosts>>(runs, ranks, encode_costs, decode_costs);
 
-    ClassIterationRecord rec;
-    rec.iteration = k;
-    rec.runs = k * R;
-    for (int c = 0; c < n_classes; ++c) {
-      std::vector<RouteCosts> of_class;
-      for (const std::vector<RouteCosts>& r : runs) {
-        if (static_cast<int>(r.size()) != n_classes)
-          throw std::invalid_argument("assignment: a run returned the wrong number of classes");
-        of_class.push_back(r[c]);
-      }
-      rec.classes.push_back(class_record(k, R, shares[c], counts[c], of_class));
-    }
-    double sum = 0.0;
-    long arrived = 0;
-    for (const IterationRecord& cr : rec.classes) {
-      for (std::size_t r = 0; r < cr.arrived.size(); ++r) {
-        if (!known(cr.mean_travel_time_s[r])) continue;
-        sum += cr.mean_travel_time_s[r] * cr.arrived[r];
-        arrived += cr.arrived[r];
-      }
-    }
-    rec.overall_mean_s = arrived > 0 ? sum / static_cast<double>(arrived) : kNaN;
-    rec.relative_gap = gap_of(rec.classes, all_classes);
-    for (const std::vector<int>& which : classes_of_group) rec.group_gap.push_back(gap_of(rec.classes, which));
-    rec.mean_global_s = rec.classes.front().mean_global_s;
-    rec.last_arrival_s = rec.classes.front().last_arrival_s;
+    const ClassIterationRecord rec =
+        iteration_record(k, R, parameters.gap_noise_z, shares, counts, runs, classes_of_group);
     result.iterations.push_back(rec);
     if (progress) progress(result.iterations.back());
 
@@ -202,14 +233,17 @@ ClassAssignmentResult assign_classes(const AssignmentSettings& settings, const s
         // A known overall mean = someone arrived on a loaded route.
         stop = stop && known(cr.overall_mean_s) && cr.spread_s <= settings.spread_tolerance_s;
       } else {
-        gap_streak[c] = known(cr.relative_gap) && cr.relative_gap <= settings.gap_tolerance ? gap_streak[c] + 1 : 0;
+        // The significant gap: with R = 1 it is the raw gap (no spread to judge the noise by).
+        gap_streak[c] =
+            known(cr.significant_gap) && cr.significant_gap <= settings.gap_tolerance ? gap_streak[c] + 1 : 0;
         stop = stop && gap_streak[c] >= parameters.consecutive_gap_iterations;
       }
     }
     if (stop) {
       result.converged = true;
       result.stop_reason = seed_method ? "spread of loaded routes' mean travel times ≤ spread_tolerance_s"
-                                       : "relative gap ≤ gap_tolerance in consecutive iterations";
+                           : R < 2   ? "relative gap ≤ gap_tolerance in consecutive iterations"
+                                     : within_noise_reason(rec, parameters.gap_noise_z);
       break;
     }
     if (k == settings.max_iterations) break;
@@ -223,6 +257,20 @@ ClassAssignmentResult assign_classes(const AssignmentSettings& settings, const s
     result.final_counts.push_back(cr.counts);
   }
   return result;
+}
+
+std::string noise_warning(const ClassAssignmentResult& result, double gap_tolerance) {
+  if (result.iterations.empty() || result.method == AssignmentMethod::Seed || !(gap_tolerance > 0.0)) return {};
+  double floor = 0.0;
+  for (const IterationRecord& c : result.iterations.back().classes)
+    if (known(c.noise_floor)) floor = std::max(floor, c.noise_floor);
+  if (!(floor > 3.0 * gap_tolerance)) return {};
+  const double ratio = floor / (2.0 * gap_tolerance);
+  const int needed = static_cast<int>(std::ceil(result.replications * ratio * ratio));
+  return fmt::format(
+      "noise floor {:.4f} is {:.1f}× gap_tolerance {:g}: a gap within this noise says little; about {} "
+      "replications per iteration would bring it to 2× gap_tolerance",
+      floor, floor / gap_tolerance, gap_tolerance, needed);
 }
 
 }  // namespace pedroute

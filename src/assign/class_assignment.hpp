@@ -35,6 +35,8 @@ struct ClassIterationRecord {
   std::vector<IterationRecord> classes; // per class
   std::vector<double> group_gap;        // per entry of ClassAssignmentResult::groups
   double relative_gap = 0.0;            // Σ_c Σ_r f (t − t_min,c) / Σ_c Σ_r f t, over loaded routes
+  double significant_gap = 0.0;         // the same sum of each class's significant excess
+  double noise_floor = 0.0;             // the same sum of each class's noise band (NaN for R = 1)
   double overall_mean_s = 0.0;          // pooled over every class's arrived pedestrians
   double mean_global_s = 0.0;           // mean over replications (all pedestrians of the run)
   double last_arrival_s = 0.0;          // mean over replications
@@ -63,10 +65,16 @@ using ClassProgressCallback = std::function<void(const ClassIterationRecord&)>;
 double classes_relative_gap(const std::vector<std::vector<int>>& counts, const std::vector<std::vector<double>>& times);
 
 // Stops when every class meets the method's rule (seed: spread ≤ spread_tolerance_s; the others:
-// gap ≤ gap_tolerance in consecutive iterations), or at max_iterations. threads ≤ 0: all cores.
+// significant gap ≤ gap_tolerance in consecutive iterations, which with R = 1 is the raw gap), or at
+// max_iterations. threads ≤ 0: all cores.
 ClassAssignmentResult assign_classes(const AssignmentSettings& settings, const std::vector<ClassDemand>& classes,
                                      const ClassRunFunction& run, std::uint64_t base_seed, int threads,
                                      const ClassProgressCallback& progress = {},
                                      const MethodParameters& parameters = {});
+
+// Empty, or a warning when the last iteration's largest class noise floor exceeds 3·gap_tolerance:
+// a stop "within noise" then says little, and the message names the replications per iteration
+// that would bring the floor to 2·gap_tolerance (the floor falls as 1/√R).
+std::string noise_warning(const ClassAssignmentResult& result, double gap_tolerance);
 
 }  // namespace pedroute
