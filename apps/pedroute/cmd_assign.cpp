@@ -6,6 +6,7 @@
 // and assignment_<eq|s>.json per class (suffixed _c<k> with several classes), gaps_<eq|s>.csv,
 // classes_<eq|s>.json; convergence.png; with one class and --init both the seed's Figs. 7 and 8.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -24,6 +25,16 @@
 #include "sim/world.hpp"
 
 namespace pedroute::cli {
+
+namespace {
+
+// The gap beyond noise and the noise floor, when the replications give one (R ≥ 2).
+std::string noise_text(double significant_gap, double noise_floor) {
+  if (!std::isfinite(noise_floor)) return "";
+  return fmt::format(" (beyond noise {:.4f}, noise floor {:.4f})", significant_gap, noise_floor);
+}
+
+}  // namespace
 
 void add_assign_command(CLI::App& app) {
   struct Args {
@@ -84,7 +95,10 @@ void add_assign_command(CLI::App& app) {
       const std::string tag(find_assignment_start(init)->tag);  // --init is checked against the names
       Progress progress(fmt::format("assign ({}, {})", method_name(settings.method), tag), settings.max_iterations);
       WorldAssignment a = assign_world(world, settings, options, args->seed, args->threads, [&](const ClassIterationRecord& it) {
-        progress.update(it.iteration, fmt::format("gap {:.4f}", it.relative_gap));
+        progress.update(it.iteration, std::isfinite(it.noise_floor)
+                                          ? fmt::format("gap {:.4f} (beyond noise {:.4f}, noise floor {:.4f})",
+                                                        it.relative_gap, it.significant_gap, it.noise_floor)
+                                          : fmt::format("gap {:.4f}", it.relative_gap));
       });
       progress.finish();
       write_class_assignment_files(out, tag, a, demand);
@@ -94,8 +108,8 @@ void add_assign_command(CLI::App& app) {
       fmt::print("{} ({}): {} after {} iterations ({} runs)", method_name(res.method), tag,
                  res.converged ? "converged" : "stopped", res.iterations.size(), last.runs);
       if (labels.size() > 1) {
-        fmt::print(", {} classes; relative gap {:.4f}, overall mean {:.1f} s\n", labels.size(), last.relative_gap,
-                   last.overall_mean_s);
+        fmt::print(", {} classes; relative gap {:.4f}{}, overall mean {:.1f} s\n", labels.size(), last.relative_gap,
+                   noise_text(last.significant_gap, last.noise_floor), last.overall_mean_s);
       }
       for (std::size_t c = 0; c < labels.size(); ++c) {
         const IterationRecord& it = last.classes[c];
@@ -107,8 +121,12 @@ void add_assign_command(CLI::App& app) {
         fmt::print(" shares");
         for (std::size_t r = 0; r < labels[c].route_names.size(); ++r)
           fmt::print(" {}={:.3f}", labels[c].route_names[r], res.final_shares[c][r]);
-        fmt::print("; overall mean {:.1f} s, relative gap {:.4f}\n", it.overall_mean_s, it.relative_gap);
+        fmt::print("; overall mean {:.1f} s, relative gap {:.4f}{}\n", it.overall_mean_s, it.relative_gap,
+                   noise_text(it.significant_gap, it.noise_floor));
       }
+      fmt::print("  stop: {}\n", res.stop_reason);
+      if (const std::string warning = noise_warning(res, settings.gap_tolerance); !warning.empty())
+        fmt::print("  warning: {}\n", warning);
       results.emplace(tag, std::move(a));
     }
     std::vector<ConvergencePanel> panels;

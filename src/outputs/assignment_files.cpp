@@ -44,13 +44,14 @@ std::vector<std::string> default_route_names(int n_routes) {
 
 std::string iterations_csv(const AssignmentResult& result) {
   const int n = route_count(result);
-  std::string out = "iteration,runs,overall_mean_s,spread_s,relative_gap,mean_global_s,last_arrival_s";
+  std::string out =
+      "iteration,runs,overall_mean_s,spread_s,relative_gap,significant_gap,noise_floor,mean_global_s,last_arrival_s";
   for (int r = 1; r <= n; ++r) out += fmt::format(",share_{0},count_{0},time_{0}", r);
   out += '\n';
   for (const IterationRecord& it : result.iterations) {
-    out += fmt::format("{},{},{},{},{},{},{}", it.iteration, it.runs, csv_number(it.overall_mean_s),
-                       csv_number(it.spread_s), csv_number(it.relative_gap), csv_number(it.mean_global_s),
-                       csv_number(it.last_arrival_s));
+    out += fmt::format("{},{},{},{},{},{},{},{},{}", it.iteration, it.runs, csv_number(it.overall_mean_s),
+                       csv_number(it.spread_s), csv_number(it.relative_gap), csv_number(it.significant_gap),
+                       csv_number(it.noise_floor), csv_number(it.mean_global_s), csv_number(it.last_arrival_s));
     for (int r = 0; r < n; ++r)
       out += fmt::format(",{},{},{}", csv_number(it.shares[r]), it.counts[r], csv_number(it.mean_travel_time_s[r]));
     out += '\n';
@@ -86,6 +87,9 @@ std::string assignment_json(const AssignmentResult& result, const std::vector<st
                    {"overall_mean_s", number_or_null(it.overall_mean_s)},
                    {"spread_s", number_or_null(it.spread_s)},
                    {"relative_gap", number_or_null(it.relative_gap)},
+                   {"significant_gap", number_or_null(it.significant_gap)},
+                   {"noise_floor", number_or_null(it.noise_floor)},
+                   {"standard_error_s", numbers(it.standard_error_s)},
                    {"mean_global_s", number_or_null(it.mean_global_s)},
                    {"last_arrival_s", number_or_null(it.last_arrival_s)}});
   }

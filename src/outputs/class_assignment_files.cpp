@@ -59,15 +59,19 @@ std::vector<ClassLabel> class_labels(const AssignmentClasses& classes, const std
 }
 
 std::string class_gaps_csv(const ClassAssignmentResult& result, const std::vector<ClassLabel>& labels) {
-  std::string out = "iteration,runs,relative_gap,overall_mean_s,mean_global_s,last_arrival_s";
+  std::string out = "iteration,runs,relative_gap,significant_gap,noise_floor,overall_mean_s,mean_global_s,last_arrival_s";
   for (std::size_t g = 0; g < result.groups.size(); ++g) out += fmt::format(",gap_g{}", g + 1);
   for (const ClassLabel& l : labels) out += fmt::format(",gap_{}", l.key);
+  for (const ClassLabel& l : labels) out += fmt::format(",significant_gap_{0},noise_floor_{0}", l.key);
   out += '\n';
   for (const ClassIterationRecord& it : result.iterations) {
-    out += fmt::format("{},{},{},{},{},{}", it.iteration, it.runs, csv_number(it.relative_gap),
-                       csv_number(it.overall_mean_s), csv_number(it.mean_global_s), csv_number(it.last_arrival_s));
+    out += fmt::format("{},{},{},{},{},{},{},{}", it.iteration, it.runs, csv_number(it.relative_gap),
+                       csv_number(it.significant_gap), csv_number(it.noise_floor), csv_number(it.overall_mean_s),
+                       csv_number(it.mean_global_s), csv_number(it.last_arrival_s));
     for (double g : it.group_gap) out += fmt::format(",{}", csv_number(g));
     for (const IterationRecord& c : it.classes) out += fmt::format(",{}", csv_number(c.relative_gap));
+    for (const IterationRecord& c : it.classes)
+      out += fmt::format(",{},{}", csv_number(c.significant_gap), csv_number(c.noise_floor));
     out += '\n';
   }
   return out;
@@ -109,13 +113,21 @@ std::string classes_json(const ClassAssignmentResult& result, const AssignmentCl
   j["classes"] = std::move(list);
   nlohmann::json its = nlohmann::json::array();
   for (const ClassIterationRecord& it : result.iterations) {
-    std::vector<double> class_gap;
-    for (const IterationRecord& c : it.classes) class_gap.push_back(c.relative_gap);
+    std::vector<double> class_gap, class_significant, class_noise;
+    for (const IterationRecord& c : it.classes) {
+      class_gap.push_back(c.relative_gap);
+      class_significant.push_back(c.significant_gap);
+      class_noise.push_back(c.noise_floor);
+    }
     its.push_back({{"iteration", it.iteration},
                    {"runs", it.runs},
                    {"relative_gap", number_or_null(it.relative_gap)},
+                   {"significant_gap", number_or_null(it.significant_gap)},
+                   {"noise_floor", number_or_null(it.noise_floor)},
                    {"group_gap", numbers(it.group_gap)},
                    {"class_gap", numbers(class_gap)},
+                   {"class_significant_gap", numbers(class_significant)},
+                   {"class_noise_floor", numbers(class_noise)},
                    {"overall_mean_s", number_or_null(it.overall_mean_s)},
                    {"mean_global_s", number_or_null(it.mean_global_s)},
                    {"last_arrival_s", number_or_null(it.last_arrival_s)}});
@@ -138,6 +150,10 @@ std::vector<Series> convergence_series(const ClassAssignmentResult& result, cons
                                  n_classes + 1 + static_cast<int>(g),
                                  [g](const ClassIterationRecord& it) { return it.group_gap[g]; }));
   series.push_back(gap_curve(result, "overall", false, 0, [](const ClassIterationRecord& it) { return it.relative_gap; }));
+  // With R ≥ 2: the gap noise alone could produce; a raw gap below it is not told from equilibrium.
+  Series noise = gap_curve(result, "overall noise floor", true, 0,
+                           [](const ClassIterationRecord& it) { return it.noise_floor; });
+  if (!noise.x.empty()) series.push_back(std::move(noise));
   return series;
 }
 

@@ -91,6 +91,8 @@ json to_json(const AssignmentResult& r) {
     its.push_back({{"iteration", it.iteration}, {"shares", it.shares}, {"counts", it.counts}, {"times", times},
                    {"arrived", it.arrived}, {"overall_mean_s", nan_to_null(it.overall_mean_s)},
                    {"spread_s", nan_to_null(it.spread_s)}, {"relative_gap", nan_to_null(it.relative_gap)},
+                   {"significant_gap", nan_to_null(it.significant_gap)}, {"noise_floor", nan_to_null(it.noise_floor)},
+                   {"standard_error_s", nan_list(it.standard_error_s)},
                    {"mean_global_s", nan_to_null(it.mean_global_s)}, {"last_arrival_s", nan_to_null(it.last_arrival_s)},
                    {"runs", it.runs}});
   }
@@ -119,6 +121,9 @@ AssignmentResult assignment_from_json(const json& j) {
     rec.overall_mean_s = null_to_nan(it.at("overall_mean_s"));
     rec.spread_s = null_to_nan(it.at("spread_s"));
     rec.relative_gap = null_to_nan(it.at("relative_gap"));
+    rec.significant_gap = null_to_nan(it.at("significant_gap"));
+    rec.noise_floor = null_to_nan(it.at("noise_floor"));
+    for (const json& e : it.at("standard_error_s")) rec.standard_error_s.push_back(null_to_nan(e));
     rec.mean_global_s = null_to_nan(it.at("mean_global_s"));
     rec.last_arrival_s = null_to_nan(it.at("last_arrival_s"));
     rec.runs = it.at("runs");
@@ -130,21 +135,32 @@ AssignmentResult assignment_from_json(const json& j) {
 // One assignment start: each class's iterations as a single-group result, the overall gap.
 struct StartResult {
   std::vector<AssignmentResult> classes;
-  std::vector<double> relative_gap;  // per iteration, over all classes
+  std::vector<double> relative_gap;     // per iteration, over all classes
+  std::vector<double> significant_gap;  // per iteration, over all classes (docs/assignment.md)
+  std::vector<double> noise_floor;      // per iteration, over all classes; NaN for R = 1
   int min_pedestrians_per_route = 0;
+  std::string noise_warning;            // noise_warning() of the result; empty if the floor is small
 };
 
 json to_json(const StartResult& r) {
   json classes = json::array();
   for (const AssignmentResult& c : r.classes) classes.push_back(to_json(c));
-  return {{"classes", classes}, {"relative_gap", nan_list(r.relative_gap)}, {"min_pedestrians_per_route", r.min_pedestrians_per_route}};
+  return {{"classes", classes},
+          {"relative_gap", nan_list(r.relative_gap)},
+          {"significant_gap", nan_list(r.significant_gap)},
+          {"noise_floor", nan_list(r.noise_floor)},
+          {"min_pedestrians_per_route", r.min_pedestrians_per_route},
+          {"noise_warning", r.noise_warning}};
 }
 
 StartResult start_from_json(const json& j) {
   StartResult r;
   for (const json& c : j.at("classes")) r.classes.push_back(assignment_from_json(c));
   for (const json& g : j.at("relative_gap")) r.relative_gap.push_back(null_to_nan(g));
+  for (const json& g : j.at("significant_gap")) r.significant_gap.push_back(null_to_nan(g));
+  for (const json& g : j.at("noise_floor")) r.noise_floor.push_back(null_to_nan(g));
   r.min_pedestrians_per_route = j.at("min_pedestrians_per_route");
+  r.noise_warning = j.at("noise_warning");
   return r;
 }
 
@@ -236,6 +252,50 @@ std::string start_description(const std::string& start) {
 
 }  // namespace
 
+// The noise floor over all classes per iteration (R ≥ 2), drawn in the gap figure.
+Series noise_series(const std::vector<double>& noise_floor, const std::string& start, bool dashed) {
+  Series band{"noise floor (" + start + ")", {}, {}};
+  band.dashed = dashed;
+  band.colour_index = 7;
+  for (std::size_t i = 0; i < noise_floor.size(); ++i)
+    if (std::isfinite(noise_floor[i])) band.x.push_back(static_cast<double>(i + 1)), band.y.push_back(noise_floor[i]);
+  return band;
+}
+
+std::string gap_text(double gap) { return std::isfinite(gap) ? fmt::format("{:.4f}", gap) : "–"; }
+
+// The relative gap per iteration over all classes, beside the part beyond noise and the noise floor,
+// and a warning when the stop was within a noise far above the tolerance.
+void report_gap_table(Report& report, const std::vector<StartResult>& assignments, const std::vector<std::string>& starts,
+                      const AssignmentSettings& settings) {
+  std::vector<std::string> header{"iteration"};
+  for (const std::string& st : starts)
+    for (const char* what : {"relative gap", "significant gap", "noise floor"})
+      header.push_back(fmt::format("{} ({})", what, start_label(st)));
+  std::size_t n = 0;
+  for (const StartResult& a : assignments) n = std::max(n, a.relative_gap.size());
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<std::string> row{std::to_string(i + 1)};
+    for (const StartResult& a : assignments)
+      for (const std::vector<double>* v : {&a.relative_gap, &a.significant_gap, &a.noise_floor})
+        row.push_back(i < v->size() ? gap_text((*v)[i]) : "");
+    rows.push_back(std::move(row));
+  }
+  report.table(header, rows);
+  report.paragraph(fmt::format(
+      "Over all classes. The significant gap counts only the part of each route's excess over its class's fastest route "
+      "beyond {:g} standard errors of the difference (from the spread of the {} replications' route means); the noise "
+      "floor is the gap noise alone could produce at that margin; the better methods stop when every class's "
+      "significant gap is ≤ {:g} in {} consecutive iterations{}.",
+      MethodParameters{}.gap_noise_z, settings.replications, settings.gap_tolerance,
+      MethodParameters{}.consecutive_gap_iterations,
+      settings.replications < 2 ? " (with one replication there is no spread: significant = raw)" : ""));
+  for (std::size_t k = 0; k < assignments.size(); ++k)
+    if (!assignments[k].noise_warning.empty())
+      report.paragraph("**Warning** (" + start_label(starts[k]) + "): " + assignments[k].noise_warning + ".");
+}
+
 void run_study(const Scenario& scenario, const StudyConfig& config, const StudyOptions& options) {
   const int threads = thread_count(options.threads);
   const fs::path out = options.out;
@@ -243,7 +303,7 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
   partial += ".partial";
   create_output_directory(partial);
   const KeepOnlyCacheOnFailure keep_only_cache(partial);
-  const std::string key = fmt::format("{:016x} {:016x} runs={} seed={} replications={} v3",
+  const std::string key = fmt::format("{:016x} {:016x} runs={} seed={} replications={} v4",
                                       fnv1a(scenario_to_json(scenario)), fnv1a(study_config_to_json(config)),
                                       options.runs, options.seed, options.assignment_replications);
   const StageCache cache(partial / "cache", key, options.resume);
@@ -291,8 +351,13 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
         });
     StartResult r;
     for (std::size_t c = 0; c < a.classes.list.size(); ++c) r.classes.push_back(a.result.class_result(static_cast<int>(c)));
-    for (const ClassIterationRecord& it : a.result.iterations) r.relative_gap.push_back(it.relative_gap);
+    for (const ClassIterationRecord& it : a.result.iterations) {
+      r.relative_gap.push_back(it.relative_gap);
+      r.significant_gap.push_back(it.significant_gap);
+      r.noise_floor.push_back(it.noise_floor);
+    }
     r.min_pedestrians_per_route = a.result.min_pedestrians_per_route;
+    r.noise_warning = noise_warning(a.result, s.gap_tolerance);
     cache.put("assignment_" + init, to_json(r));
     return r;
   };
@@ -339,6 +404,8 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
         if (std::isfinite(assignments[k].relative_gap[i]))
           all.x.push_back(static_cast<double>(i + 1)), all.y.push_back(assignments[k].relative_gap[i]);
       gaps.push_back(std::move(all));
+      if (Series band = noise_series(assignments[k].noise_floor, start_label(starts[k]), k > 0); !band.x.empty())
+        gaps.push_back(std::move(band));
     }
     PlotOptions gap_options;
     gap_options.title = "Relative gap per iteration";
@@ -653,18 +720,22 @@ void run_study(const Scenario& scenario, const StudyConfig& config, const StudyO
         shares += fmt::format("{}{}: {:.1f} %", r ? ", " : "", names[r], 100.0 * a.final_shares[r]);
       const IterationRecord& last = a.iterations.back();
       assignment_rows.push_back({start, class_window(labels[c]), std::to_string(a.iterations.size()), a.converged ? "yes" : "no",
-                                 fmt::format("{:.2f} s", last.spread_s), fmt::format("{:.4f}", last.relative_gap), shares});
+                                 fmt::format("{:.2f} s", last.spread_s), fmt::format("{:.4f}", last.relative_gap),
+                                 fmt::format("{:.4f}", last.significant_gap), gap_text(last.noise_floor), shares});
     }
     stop_reasons += (k ? " / " : "") + assignments[k].classes.front().stop_reason;
   }
-  report.table({"initial condition", "class", "iterations", "converged", "spread", "relative gap", "final shares"},
+  report.table({"initial condition", "class", "iterations", "converged", "spread", "relative gap", "significant gap",
+                "noise floor", "final shares"},
                assignment_rows);
   report.paragraph(fmt::format("Method `{}`; stop: {}. Figs. 7–8 show the first class ({}){}.", method_name(settings.method),
                                stop_reasons, class_window(labels[0]),
                                classes.list.size() > 1 ? "; class k ≥ 2 in `fig7_travel_times_class<k>.png`, `fig8_route_choice_class<k>.png` and `assignment_<start>_class<k>.csv|json`" : ""));
   report.figure("fig7_travel_times.png", "Fig. 7: mean travel time (measurement area → destination) per iteration");
   report.figure("fig8_route_choice.png", "Fig. 8: route choice ratios per iteration");
-  report.figure("assignment_gap.png", "Relative gap per iteration, per class and over all classes (the convergence of the assignment)");
+  report.figure("assignment_gap.png", "Relative gap per iteration, per class and over all classes (the convergence of the "
+                                      "assignment), with the noise floor over all classes (R ≥ 2)");
+  report_gap_table(report, assignments, starts, settings);
 
   report.heading("Door usage (mean crossings per run)");
   std::vector<std::vector<std::string>> door_rows;

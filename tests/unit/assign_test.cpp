@@ -333,9 +333,11 @@ TEST(AssignOutput, CsvHasOneRowPerIterationAndRoundTrips) {
   std::string line;
   std::getline(in, line);
   const auto header = split(line, ',');
-  ASSERT_EQ(header.size(), 7u + 3u * 4u);
-  EXPECT_EQ(header[7], "share_1");
-  EXPECT_EQ(header[18], "time_4");
+  ASSERT_EQ(header.size(), 9u + 3u * 4u);
+  EXPECT_EQ(header[5], "significant_gap");
+  EXPECT_EQ(header[6], "noise_floor");
+  EXPECT_EQ(header[9], "share_1");
+  EXPECT_EQ(header[20], "time_4");
   std::size_t rows = 0;
   while (std::getline(in, line)) {
     const auto f = split(line, ',');
@@ -343,11 +345,12 @@ TEST(AssignOutput, CsvHasOneRowPerIterationAndRoundTrips) {
     const IterationRecord& it = res.iterations[rows];
     EXPECT_EQ(std::stoi(f[0]), it.iteration);
     EXPECT_EQ(std::stod(f[4]), it.relative_gap);  // shortest round-trip formatting
+    EXPECT_EQ(std::stod(f[5]), it.significant_gap);
     for (int r = 0; r < 4; ++r) {
-      EXPECT_EQ(std::stod(f[7 + 3 * r]), it.shares[r]);
-      EXPECT_EQ(std::stoi(f[8 + 3 * r]), it.counts[r]);
-      if (std::isnan(it.mean_travel_time_s[r])) EXPECT_TRUE(f[9 + 3 * r].empty());
-      else EXPECT_EQ(std::stod(f[9 + 3 * r]), it.mean_travel_time_s[r]);
+      EXPECT_EQ(std::stod(f[9 + 3 * r]), it.shares[r]);
+      EXPECT_EQ(std::stoi(f[10 + 3 * r]), it.counts[r]);
+      if (std::isnan(it.mean_travel_time_s[r])) EXPECT_TRUE(f[11 + 3 * r].empty());
+      else EXPECT_EQ(std::stod(f[11 + 3 * r]), it.mean_travel_time_s[r]);
     }
     ++rows;
   }
@@ -515,7 +518,9 @@ TEST(CliAssign, SlicedFlowAndSeveralGroupsWritePerClassFiles) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "fig7.png"));  // Figs. 7 and 8: one class only
   const std::string gaps = read_file(dir / "out" / "gaps_eq.csv");
   EXPECT_EQ(gaps.substr(0, gaps.find('\n')),
-            "iteration,runs,relative_gap,overall_mean_s,mean_global_s,last_arrival_s,gap_g1,gap_g2,gap_c1,gap_c2,gap_c3,gap_c4");
+            "iteration,runs,relative_gap,significant_gap,noise_floor,overall_mean_s,mean_global_s,last_arrival_s,gap_g1,gap_g2,gap_c1,"
+            "gap_c2,gap_c3,gap_c4,significant_gap_c1,noise_floor_c1,significant_gap_c2,noise_floor_c2,significant_gap_c3,"
+            "noise_floor_c3,significant_gap_c4,noise_floor_c4");
   // One named group, default minimum (40): the 30 of the flow stay one class.
   ASSERT_EQ(run_cli("assign " + (dir / "two.json").string() + " --group inflow --slice 10 --init equal "
                     "--max-iterations 1 --replications 1 --threads 1 --out " + (dir / "one").string()),
