@@ -37,8 +37,8 @@ std::vector<RouteCosts> decode_costs(WireReader& r) {
 }
 
 // The class's record of iteration k from its replications (pooled in index order).
-IterationRecord class_record(int k, int R, double z, const std::vector<double>& shares, std::vector<int> counts,
-                             const std::vector<RouteCosts>& runs) {
+IterationRecord class_record(int k, int R, double z, int probe, const std::vector<double>& shares,
+                             std::vector<int> counts, const std::vector<RouteCosts>& runs) {
   const int n_routes = static_cast<int>(shares.size());
   IterationRecord rec;
   rec.iteration = k;
@@ -60,7 +60,7 @@ IterationRecord class_record(int k, int R, double z, const std::vector<double>& 
   rec.spread_s = travel_time_spread(rec.counts, rec.mean_travel_time_s);
   rec.relative_gap = relative_gap(rec.counts, rec.mean_travel_time_s);
   rec.standard_error_s = route_standard_errors(runs, n_routes);
-  const GapMeasures g = gap_measures({gap_terms(rec.counts, rec.mean_travel_time_s, rec.standard_error_s, z)});
+  const GapMeasures g = gap_measures({gap_terms(rec.counts, rec.mean_travel_time_s, rec.standard_error_s, z, probe)});
   rec.significant_gap = g.significant;
   rec.noise_floor = g.noise_floor;
   rec.mean_global_s = pooled.mean_global_s;
@@ -81,7 +81,7 @@ double gap_of(const std::vector<IterationRecord>& classes, const std::vector<int
 }
 
 // The iteration's record over all classes: each class's record, then the aggregates.
-ClassIterationRecord iteration_record(int k, int R, double z, const std::vector<std::vector<double>>& shares,
+ClassIterationRecord iteration_record(int k, int R, double z, int probe, const std::vector<std::vector<double>>& shares,
                                       const std::vector<std::vector<int>>& counts,
                                       const std::vector<std::vector<RouteCosts>>& runs,
                                       const std::vector<std::vector<int>>& classes_of_group) {
@@ -98,9 +98,9 @@ ClassIterationRecord iteration_record(int k, int R, double z, const std::vector<
         throw std::invalid_argument("assignment: a run returned the wrong number of classes");
       of_class.push_back(r[c]);
     }
-    rec.classes.push_back(class_record(k, R, z, shares[c], counts[c], of_class));
+    rec.classes.push_back(class_record(k, R, z, probe, shares[c], counts[c], of_class));
     const IterationRecord& cr = rec.classes.back();
-    terms.push_back(gap_terms(cr.counts, cr.mean_travel_time_s, cr.standard_error_s, z));
+    terms.push_back(gap_terms(cr.counts, cr.mean_travel_time_s, cr.standard_error_s, z, probe));
     all_classes.push_back(c);
   }
   double sum = 0.0;
@@ -126,8 +126,8 @@ ClassIterationRecord iteration_record(int k, int R, double z, const std::vector<
 // Why a better method stopped with R ≥ 2, with the size of the noise it stopped within.
 std::string within_noise_reason(const ClassIterationRecord& rec, double z) {
   return fmt::format(
-      "relative gap within its noise (significant gap ≤ gap_tolerance, z = {:g}; raw gap {:.4f}, noise floor {:.4f}) "
-      "in consecutive iterations",
+      "relative gap within its noise (significant gap ≤ gap_tolerance, z = {:g}, probe pedestrians exempt; raw gap "
+      "{:.4f}, noise floor {:.4f}) in consecutive iterations",
       z, rec.relative_gap, rec.noise_floor);
 }
 
@@ -222,7 +222,7 @@ ClassAssignmentResult assign_classes(const AssignmentSettings& settings, const s
     share_results<std::vector<RouteCosts>>(runs, ranks, encode_costs, decode_costs);
 
     const ClassIterationRecord rec =
-        iteration_record(k, R, parameters.gap_noise_z, shares, counts, runs, classes_of_group);
+        iteration_record(k, R, parameters.gap_noise_z, min_count, shares, counts, runs, classes_of_group);
     result.iterations.push_back(rec);
     if (progress) progress(result.iterations.back());
 
@@ -242,7 +242,8 @@ ClassAssignmentResult assign_classes(const AssignmentSettings& settings, const s
     if (stop) {
       result.converged = true;
       result.stop_reason = seed_method ? "spread of loaded routes' mean travel times ≤ spread_tolerance_s"
-                           : R < 2   ? "relative gap ≤ gap_tolerance in consecutive iterations"
+                           : R < 2   ? "relative gap ≤ gap_tolerance in consecutive iterations (probe pedestrians "
+                                       "exempt; one replication: no noise estimate)"
                                      : within_noise_reason(rec, parameters.gap_noise_z);
       break;
     }

@@ -36,7 +36,7 @@ std::vector<double> route_standard_errors(const std::vector<RouteCosts>& runs, i
 }
 
 GapTerms gap_terms(const std::vector<int>& counts, const std::vector<double>& times,
-                   const std::vector<double>& standard_errors, double z) {
+                   const std::vector<double>& standard_errors, double z, int probe) {
   GapTerms g;
   int fastest = -1;
   for (std::size_t r = 0; r < counts.size(); ++r)
@@ -47,14 +47,14 @@ GapTerms gap_terms(const std::vector<int>& counts, const std::vector<double>& ti
   const double t_min = times[fastest], se_min2 = squared_or_zero(standard_errors[fastest]);
   for (std::size_t r = 0; r < counts.size(); ++r) {
     if (counts[r] <= 0 || !known(times[r])) continue;
-    const double f = counts[r], excess = times[r] - t_min;
+    const double f = counts[r], excess = times[r] - t_min, chosen = std::max(0, counts[r] - probe);
     g.excess += f * excess;
     g.total += f * times[r];
     if (static_cast<int>(r) == fastest) continue;
     g.noise_known = g.noise_known && known(standard_errors[r]);
     const double margin = z * std::sqrt(squared_or_zero(standard_errors[r]) + se_min2);
-    g.significant += f * std::max(0.0, excess - margin);
-    g.band += f * margin;
+    g.significant += chosen * std::max(0.0, excess - margin);
+    g.band += chosen * margin;
   }
   return g;
 }

@@ -21,17 +21,20 @@ std::vector<double> route_standard_errors(const std::vector<RouteCosts>& runs, i
 // Numerators and denominator of one class's gaps, so that classes can be summed.
 struct GapTerms {
   double excess = 0.0;       // Σ f_r (t_r − t_min)
-  double significant = 0.0;  // Σ f_r max(0, (t_r − t_min) − z·√(SE_r² + SE_min²))
-  double band = 0.0;         // Σ_{r ≠ fastest} f_r z·√(SE_r² + SE_min²): what noise alone can make
+  double significant = 0.0;  // Σ (f_r − probe) max(0, (t_r − t_min) − z·√(SE_r² + SE_min²))
+  double band = 0.0;         // Σ_{r ≠ fastest} (f_r − probe) z·√(SE_r² + SE_min²): what noise alone can make
   double total = 0.0;        // Σ f_r t_r
   bool any = false;          // some loaded route had a time
   bool noise_known = false;  // the fastest route and every other loaded route have a standard error
 };
 
 // Over routes with f_r > 0 and a known time; an unknown standard error counts as 0 (the deviation
-// counts in full), so without replications' spread the significant gap is the raw gap.
+// counts in full), so without replications' spread the significant gap is the raw gap. `probe`
+// pedestrians per route (the better methods' min_pedestrians_per_route) are kept there by the
+// method, not chosen: the significant excess and the band weigh each route by f_r − probe (a route
+// with only its probe adds nothing), the raw excess and the total by f_r.
 GapTerms gap_terms(const std::vector<int>& counts, const std::vector<double>& times,
-                   const std::vector<double>& standard_errors, double z = kGapNoiseZ);
+                   const std::vector<double>& standard_errors, double z = kGapNoiseZ, int probe = 0);
 
 struct GapMeasures {
   double raw = 0.0;          // relative gap (as relative_gap())

@@ -53,6 +53,12 @@ TEST(SignificantGap, HandComputed) {
   // Classes add numerators and denominators, as the raw gap does.
   const GapMeasures two = gap_measures({gap_terms(f, t, se), gap_terms({5, 5}, {50.0, 50.0}, {1.0, 1.0})});
   EXPECT_DOUBLE_EQ(two.raw, 110.0 / (total + 500.0));
+  // A probe pedestrian on a slower route is kept there by the method: its excess does not count.
+  const GapMeasures probe = gap_measures({gap_terms({30, 1}, {100.0, 150.0}, {kNaN, kNaN}, 2.0, 1)});
+  EXPECT_DOUBLE_EQ(probe.raw, 50.0 / 3150.0);
+  EXPECT_EQ(probe.significant, 0.0);
+  EXPECT_DOUBLE_EQ(gap_measures({gap_terms({30, 3}, {100.0, 150.0}, {kNaN, kNaN}, 2.0, 1)}).significant,
+                   2.0 * 50.0 / 3450.0);
   EXPECT_TRUE(std::isnan(gap_measures({gap_terms({0, 0}, {kNaN, kNaN}, {kNaN, kNaN})}).raw));
 }
 
@@ -112,19 +118,21 @@ TEST(SignificantGap, ATenPercentDifferenceIsNotNoise) {
   }
 }
 
-// Gawron from the equal start on the linear-cost network with noise 10 s per pedestrian (≈ 0.9 s on a
-// route mean of 128, 0.44 s pooled over R = 4): the raw-gap rule (z = 0) fires in about half the seeds
-// within 60 iterations; the noise-aware rule stops in every seed, and the true (noise-free) gap where
-// it stops is within the tolerance plus the margin the known noise allows on the least loaded used
-// route (66 pedestrians at equilibrium): z·√2·10/√(4·66)/91.7 ≈ 0.019.
+// Gawron from the equal start on the linear-cost network with noise 30 s per pedestrian (≈ 2.7 s on a
+// route mean of 128, 1.3 s pooled over R = 4): without the noise margin (z = 0) the rule fires in
+// about half the seeds, after 15–40 iterations, and seldom within 12; with it the rule stops in every
+// seed within a few iterations, and the true (noise-free) gap
+// where it stops is within the tolerance plus the probe's part (≈ 0.002) plus the margin the known
+// noise allows on the least loaded used route (66 pedestrians at equilibrium):
+// z·√2·30/√(4·66)/91.7 ≈ 0.057.
 TEST(SignificantGap, DriverStopsWithinNoiseOnTheNoisyNetwork) {
-  const testing::LinearNetwork net = testing::four_route_network(10.0);
+  const testing::LinearNetwork net = testing::four_route_network(30.0);
   AssignmentSettings s;
   s.method = AssignmentMethod::Gawron;
   s.replications = 4;
   s.max_iterations = 60;
-  const double margin = 2.0 * std::sqrt(2.0) * 10.0 / std::sqrt(4.0 * 66.0) / 91.7;
-  int raw_converged = 0;
+  const double margin = 2.0 * std::sqrt(2.0) * 30.0 / std::sqrt(4.0 * 66.0) / 91.7;
+  int without_margin = 0;
   std::vector<double> true_gaps;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     const AssignmentResult res = assign(s, 321, 4, initial_shares("equal", 4), net, seed, 1);
@@ -136,17 +144,18 @@ TEST(SignificantGap, DriverStopsWithinNoiseOnTheNoisyNetwork) {
                 last.noise_floor, net.true_gap(last.counts));
     EXPECT_LE(last.significant_gap, s.gap_tolerance);
     EXPECT_GT(last.noise_floor, 0.0);
-    EXPECT_LE(net.true_gap(last.counts), s.gap_tolerance + margin) << seed;
+    EXPECT_LE(net.true_gap(last.counts), s.gap_tolerance + 0.003 + margin) << seed;
     true_gaps.push_back(net.true_gap(last.counts));
-    MethodParameters raw_rule;
-    raw_rule.gap_noise_z = 0.0;  // margin 0: the significant gap is the raw gap
-    const AssignmentResult raw = assign(s, 321, 4, initial_shares("equal", 4), net, seed, 1, {}, raw_rule);
-    std::printf("  raw-gap rule: %s after %zu iterations\n", raw.converged ? "converged" : "stopped", raw.iterations.size());
-    raw_converged += raw.converged;
+    MethodParameters no_margin;
+    no_margin.gap_noise_z = 0.0;
+    const AssignmentResult raw = assign(s, 321, 4, initial_shares("equal", 4), net, seed, 1, {}, no_margin);
+    std::printf("  without the margin: %s after %zu iterations\n", raw.converged ? "converged" : "stopped",
+                raw.iterations.size());
+    without_margin += raw.converged && raw.iterations.size() <= 12;
   }
-  EXPECT_LE(raw_converged, 5);
+  EXPECT_LE(without_margin, 2);
   std::sort(true_gaps.begin(), true_gaps.end());
-  EXPECT_LE(0.5 * (true_gaps[3] + true_gaps[4]), 0.01);  // the median stop is near the equilibrium
+  EXPECT_LE(0.5 * (true_gaps[3] + true_gaps[4]), 0.03);  // the median stop is well inside the bound
 }
 
 TEST(SignificantGap, DriverDoesNotStopFarFromEquilibrium) {

@@ -1,6 +1,7 @@
 // Assignment (src/assign): building blocks against hand-computed values, and the driver against
 // the closed-form Wardrop equilibrium of a linear-cost network (tests/support/assign_fake_network.hpp).
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstdint>
 #include <limits>
@@ -18,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "assign/assignment.hpp"
+#include "assign/significant_gap.hpp"
 #include "outputs/assignment_files.hpp"
 #include "common/files.hpp"
 #include "render/figures.hpp"
@@ -193,12 +195,19 @@ TEST(AssignDriver, EveryMethodConvergesToWardropEquilibrium) {
       EXPECT_TRUE(res.converged) << res.stop_reason;
       // Within 3 percentage points of the equilibrium shares (integer loads: 1 pedestrian = 0.3 %).
       for (int r = 0; r < 4; ++r) EXPECT_NEAR(res.final_shares[r], eq[r], 0.03) << "route " << r;
-      EXPECT_LE(net.true_gap(res.final_counts), 0.005);
+      std::printf("%s from %s: stop after %zu iterations\n", method_name(m).c_str(), init.c_str(), res.iterations.size());
       if (m == AssignmentMethod::Seed) {
+        EXPECT_LE(net.true_gap(res.final_counts), 0.005);
         EXPECT_LE(res.iterations.back().spread_s, s.spread_tolerance_s);
         EXPECT_EQ(res.final_counts[3], 0);
       } else {
         EXPECT_EQ(res.final_counts[3], 1);  // the probe pedestrian of the better methods
+        // The stop gap leaves the probe out (it is kept, not chosen); with it the true gap is ≈ 0.002 higher.
+        std::vector<double> t(4);
+        for (int r = 0; r < 4; ++r) t[r] = net.cost(r, res.final_counts[r]);
+        const std::vector<double> no_se(4, std::numeric_limits<double>::quiet_NaN());
+        EXPECT_LE(gap_measures({gap_terms(res.final_counts, t, no_se, 2.0, 1)}).significant, 0.005);
+        EXPECT_LE(net.true_gap(res.final_counts), 0.008);
       }
     }
   }
@@ -285,11 +294,13 @@ TEST(AssignDriver, StoppingRules) {
   ASSERT_TRUE(g.converged);
   const auto& it = g.iterations;
   ASSERT_GE(it.size(), 2u);
-  EXPECT_LE(it[it.size() - 1].relative_gap, s.gap_tolerance);
-  EXPECT_LE(it[it.size() - 2].relative_gap, s.gap_tolerance);
+  // R = 1: no noise margin, the gap without the probe pedestrian (significant_gap.hpp).
+  EXPECT_LE(it[it.size() - 1].significant_gap, s.gap_tolerance);
+  EXPECT_LE(it[it.size() - 2].significant_gap, s.gap_tolerance);
   if (it.size() >= 3) {
-    EXPECT_GT(it[it.size() - 3].relative_gap, s.gap_tolerance);
+    EXPECT_GT(it[it.size() - 3].significant_gap, s.gap_tolerance);
   }
+  EXPECT_GE(it.back().relative_gap, it.back().significant_gap);
   // max_iterations always bounds the run.
   s.max_iterations = 3;
   s.gap_tolerance = -1.0;
