@@ -70,6 +70,15 @@ DemandGroup corridor_group(const std::string& name) {
   return g;
 }
 
+// These tests check where the method goes with small crowds and R = 2–4, not the stop rule: at that
+// R the noise floor is far above gap_tolerance and the noise-aware rule would stop within it after a
+// few iterations (docs/assignment.md, "Stopping rules"), so they keep the stop without a noise margin.
+MethodParameters without_noise_margin() {
+  MethodParameters p;
+  p.gap_noise_z = 0.0;
+  return p;
+}
+
 AssignmentSettings gawron(const std::string& init, int replications, int iterations) {
   AssignmentSettings s;
   s.method = AssignmentMethod::Gawron;
@@ -108,7 +117,7 @@ void print(const char* what, const ClassAssignmentResult& res) {
 TEST(AssignMulti, TwoEqualDoorsSplitEvenly) {
   const World world = build_world(room_with_two_doors(1.0, 1.0, 80));
   // From 97 % on door A: the symmetric equilibrium must be found, not just kept.
-  const WorldAssignment a = assign_world(world, gawron("shortest-97", 4, 10), {}, 3, 2);
+  const WorldAssignment a = assign_world(world, gawron("shortest-97", 4, 10), {}, 3, 2, {}, without_noise_margin());
   print("equal doors", a.result);
   const double share = settled_share(a.result, 0, 0, 4);
   // Tolerance from the replication noise: with R = 4 the settled share over base seeds 1–6 was
@@ -119,7 +128,7 @@ TEST(AssignMulti, TwoEqualDoorsSplitEvenly) {
 
 TEST(AssignMulti, ADoorTwiceAsWideTakesTwoThirds) {
   const World world = build_world(room_with_two_doors(1.0, 2.0, 80));
-  const WorldAssignment a = assign_world(world, gawron("equal", 4, 10), {}, 3, 2);
+  const WorldAssignment a = assign_world(world, gawron("equal", 4, 10), {}, 3, 2, {}, without_noise_margin());
   print("wide door B", a.result);
   const double share_b = settled_share(a.result, 0, 1, 4);
   // Over base seeds 1–6: 0.630–0.654 (capacity ratio 2/3 minus the wide door's longer approach).
@@ -133,7 +142,7 @@ TEST(AssignMulti, FlowDemandOnTheTwoCorridorsConverges) {
   g.flow = {{.start_s = 0.0, .end_s = 60.0, .per_hour = 5400.0}};  // 1.5 P/s for 60 s: 90 pedestrians
   sc.demand = {g};
   const World world = build_world(sc);
-  const WorldAssignment a = assign_world(world, gawron("equal", 2, 10), {}, 7, 2);
+  const WorldAssignment a = assign_world(world, gawron("equal", 2, 10), {}, 7, 2, {}, without_noise_margin());
   print("flow", a.result);
   ASSERT_EQ(a.classes.list.size(), 1u);
   EXPECT_EQ(a.classes.list[0].pedestrians, 90);
@@ -155,7 +164,7 @@ TEST(AssignMulti, TwoGroupsAssignedTogetherBothConverge) {
   inflow.flow = {{.start_s = 0.0, .end_s = 40.0, .per_hour = 3600.0}};  // 40 more, 1 P/s
   sc.demand = {crowd, inflow};
   const World world = build_world(sc);
-  const WorldAssignment a = assign_world(world, gawron("equal", 2, 12), {}, 5, 2);
+  const WorldAssignment a = assign_world(world, gawron("equal", 2, 12), {}, 5, 2, {}, without_noise_margin());
   print("two groups", a.result);
   ASSERT_EQ(a.classes.list.size(), 2u);
   ASSERT_EQ(a.result.groups, (std::vector<int>{0, 1}));
@@ -180,7 +189,7 @@ TEST(AssignMulti, EarlyLightSliceStaysOnTheShortRouteTheHeavySliceSpreads) {
   AssignmentSettings s = gawron("equal", 2, 10);
   s.slice_s = 60.0;
   s.min_class_pedestrians = 20;
-  const WorldAssignment a = assign_world(world, s, {}, 11, 2);
+  const WorldAssignment a = assign_world(world, s, {}, 11, 2, {}, without_noise_margin());
   print("slices", a.result);
   ASSERT_EQ(a.classes.list.size(), 2u);
   EXPECT_EQ(a.classes.list[0].pedestrians, 30);

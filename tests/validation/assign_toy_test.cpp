@@ -95,7 +95,11 @@ TEST(AssignToy, TwoCorridorsReachTheCapacityEquilibrium) {
       s.init = init;
       s.replications = 2;
       s.max_iterations = 20;
-      const AssignmentResult res = assign(s, kPedestrians, 2, initial_shares(init, 2), run, 7, 2);
+      // Where the methods go, not the stop rule: with R = 2 the noise-aware rule would stop within a
+      // noise floor of 0.02–0.06 after a few iterations (docs/assignment.md), so no noise margin here.
+      MethodParameters no_margin;
+      no_margin.gap_noise_z = 0.0;
+      const AssignmentResult res = assign(s, kPedestrians, 2, initial_shares(init, 2), run, 7, 2, {}, no_margin);
       const IterationRecord& last = res.iterations.back();
       std::printf("%s %s: %zu iterations (%d runs), share A %.3f → %.3f, times %.1f / %.1f s, gap %.4f, mean %.1f s\n",
                   method_name(m).c_str(), init.c_str(), res.iterations.size(), last.runs, res.iterations[0].shares[0],
