@@ -40,6 +40,10 @@ struct MethodParameters {
   // Better methods with R ≥ 2: only the part of a route's excess beyond gap_noise_z standard errors
   // of the difference counts towards the stop (significant_gap.hpp). The seed method ignores it.
   double gap_noise_z = 2.0;
+  // ... and only while the noise floor is at most this many gap_tolerances: beyond it "within noise"
+  // says nothing (e.g. a nearly empty fastest route, whose one probe pedestrian's time is the
+  // noisiest of all); the run goes on, to max_iterations if R is too small.
+  double max_noise_floor_ratio = 5.0;
   bool common_random_numbers = true;   // replication r uses the same seed in every iteration
 };
 

@@ -234,8 +234,11 @@ ClassAssignmentResult assign_classes(const AssignmentSettings& settings, const s
         stop = stop && known(cr.overall_mean_s) && cr.spread_s <= settings.spread_tolerance_s;
       } else {
         // The significant gap: with R = 1 it is the raw gap (no spread to judge the noise by).
-        gap_streak[c] =
-            known(cr.significant_gap) && cr.significant_gap <= settings.gap_tolerance ? gap_streak[c] + 1 : 0;
+        const bool quiet = !known(cr.noise_floor) ||
+                           cr.noise_floor <= parameters.max_noise_floor_ratio * settings.gap_tolerance;
+        gap_streak[c] = known(cr.significant_gap) && cr.significant_gap <= settings.gap_tolerance && quiet
+                            ? gap_streak[c] + 1
+                            : 0;
         stop = stop && gap_streak[c] >= parameters.consecutive_gap_iterations;
       }
     }

@@ -119,9 +119,9 @@ TEST(SignificantGap, ATenPercentDifferenceIsNotNoise) {
 }
 
 // Gawron from the equal start on the linear-cost network with noise 30 s per pedestrian (≈ 2.7 s on a
-// route mean of 128, 1.3 s pooled over R = 4): without the noise margin (z = 0) the rule fires in
-// about half the seeds, after 15–40 iterations, and seldom within 12; with it the rule stops in every
-// seed within a few iterations, and the true (noise-free) gap
+// route mean of 128, 1.3 s pooled over R = 4), gap_tolerance 0.01: without the noise margin (z = 0)
+// the rule takes 6–40 iterations; with it the rule stops in every seed within a few (together less
+// than half as many), and the true (noise-free) gap
 // where it stops is within the tolerance plus the probe's part (≈ 0.002) plus the margin the known
 // noise allows on the least loaded used route (66 pedestrians at equilibrium):
 // z·√2·30/√(4·66)/91.7 ≈ 0.057.
@@ -131,8 +131,9 @@ TEST(SignificantGap, DriverStopsWithinNoiseOnTheNoisyNetwork) {
   s.method = AssignmentMethod::Gawron;
   s.replications = 4;
   s.max_iterations = 60;
+  s.gap_tolerance = 0.01;  // the noise floor here, 0.02–0.035, is within 5 tolerances
   const double margin = 2.0 * std::sqrt(2.0) * 30.0 / std::sqrt(4.0 * 66.0) / 91.7;
-  int without_margin = 0;
+  std::size_t with_margin = 0, without_margin = 0;  // iterations to the stop, summed over seeds
   std::vector<double> true_gaps;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     const AssignmentResult res = assign(s, 321, 4, initial_shares("equal", 4), net, seed, 1);
@@ -151,11 +152,23 @@ TEST(SignificantGap, DriverStopsWithinNoiseOnTheNoisyNetwork) {
     const AssignmentResult raw = assign(s, 321, 4, initial_shares("equal", 4), net, seed, 1, {}, no_margin);
     std::printf("  without the margin: %s after %zu iterations\n", raw.converged ? "converged" : "stopped",
                 raw.iterations.size());
-    without_margin += raw.converged && raw.iterations.size() <= 12;
+    without_margin += raw.iterations.size();
+    with_margin += res.iterations.size();
   }
-  EXPECT_LE(without_margin, 2);
+  EXPECT_GE(without_margin, 2 * with_margin);
   std::sort(true_gaps.begin(), true_gaps.end());
   EXPECT_LE(0.5 * (true_gaps[3] + true_gaps[4]), 0.03);  // the median stop is well inside the bound
+  // With gap_tolerance 0.002 the floor is 10 or more tolerances: "within noise" would say nothing,
+  // so the run goes on to max_iterations, and the warning names the replications needed.
+  s.gap_tolerance = 0.002;
+  ClassAssignmentResult tight = assign_classes(s, {ClassDemand{.group = 0, .pedestrians = 321, .initial = initial_shares("equal", 4)}},
+                                               [&net](const std::vector<std::vector<int>>& counts, std::uint64_t seed) {
+                                                 return std::vector<RouteCosts>{net(counts.front(), seed)};
+                                               },
+                                               1, 1);
+  EXPECT_FALSE(tight.converged);
+  EXPECT_EQ(tight.iterations.size(), 60u);
+  EXPECT_NE(noise_warning(tight, s.gap_tolerance).find("replications per iteration"), std::string::npos);
 }
 
 TEST(SignificantGap, DriverDoesNotStopFarFromEquilibrium) {
