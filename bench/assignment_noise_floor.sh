@@ -4,7 +4,7 @@
 # exits round a centred origin, so a quarter per exit is the equilibrium. Part 1 simulates exactly
 # those shares (one iteration from the equal start) with R replications, base seeds 1-5, and prints
 # the raw gap, the significant gap and the noise floor; part 2 runs each better method from both
-# starts (equal, 97 % on route 1; 25 iterations at most) and prints where it stopped.
+# starts (equal, 97 % on route 1; 25 iterations at most; the scenario's gap tolerance, 0.02) and prints where it stopped.
 # Usage: bench/assignment_noise_floor.sh [build/release/pedroute] [out-dir]   (about 2 minutes on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
