@@ -285,11 +285,12 @@ void report_gap_table(Report& report, const std::vector<StartResult>& assignment
   report.table(header, rows);
   report.paragraph(fmt::format(
       "Over all classes. The significant gap counts only the part of each route's excess over its class's fastest route "
-      "beyond {:g} standard errors of the difference (from the spread of the {} replications' route means); the noise "
-      "floor is the gap noise alone could produce at that margin; the better methods stop when every class's "
-      "significant gap is ≤ {:g} in {} consecutive iterations{}.",
+      "beyond {:g} standard errors of the difference (from the spread of the {} replications' route means; probe "
+      "pedestrians left out); the noise floor is the gap noise alone could produce at that margin; the better methods "
+      "stop when every class's significant gap is ≤ {:g}, with a noise floor of at most {:g} × that, in {} consecutive "
+      "iterations{}.",
       MethodParameters{}.gap_noise_z, settings.replications, settings.gap_tolerance,
-      MethodParameters{}.consecutive_gap_iterations,
+      MethodParameters{}.max_noise_floor_ratio, MethodParameters{}.consecutive_gap_iterations,
       settings.replications < 2 ? " (with one replication there is no spread: significant = raw)" : ""));
   for (std::size_t k = 0; k < assignments.size(); ++k)
     if (!assignments[k].noise_warning.empty())
