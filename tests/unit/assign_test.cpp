@@ -1,6 +1,7 @@
 // Assignment (src/assign): building blocks against hand-computed values, and the driver against
 // the closed-form Wardrop equilibrium of a linear-cost network (tests/support/assign_fake_network.hpp).
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstdint>
 #include <limits>
@@ -18,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "assign/assignment.hpp"
+#include "assign/significant_gap.hpp"
 #include "outputs/assignment_files.hpp"
 #include "common/files.hpp"
 #include "render/figures.hpp"
@@ -193,12 +195,19 @@ TEST(AssignDriver, EveryMethodConvergesToWardropEquilibrium) {
       EXPECT_TRUE(res.converged) << res.stop_reason;
       // Within 3 percentage points of the equilibrium shares (integer loads: 1 pedestrian = 0.3 %).
       for (int r = 0; r < 4; ++r) EXPECT_NEAR(res.final_shares[r], eq[r], 0.03) << "route " << r;
-      EXPECT_LE(net.true_gap(res.final_counts), 0.005);
+      std::printf("%s from %s: stop after %zu iterations\n", method_name(m).c_str(), init.c_str(), res.iterations.size());
       if (m == AssignmentMethod::Seed) {
+        EXPECT_LE(net.true_gap(res.final_counts), 0.005);
         EXPECT_LE(res.iterations.back().spread_s, s.spread_tolerance_s);
         EXPECT_EQ(res.final_counts[3], 0);
       } else {
         EXPECT_EQ(res.final_counts[3], 1);  // the probe pedestrian of the better methods
+        // The stop gap leaves the probe out (it is kept, not chosen); with it the true gap is ≈ 0.002 higher.
+        std::vector<double> t(4);
+        for (int r = 0; r < 4; ++r) t[r] = net.cost(r, res.final_counts[r]);
+        const std::vector<double> no_se(4, std::numeric_limits<double>::quiet_NaN());
+        EXPECT_LE(gap_measures({gap_terms(res.final_counts, t, no_se, 2.0, 1)}).significant, 0.005);
+        EXPECT_LE(net.true_gap(res.final_counts), 0.008);
       }
     }
   }
@@ -285,11 +294,13 @@ TEST(AssignDriver, StoppingRules) {
   ASSERT_TRUE(g.converged);
   const auto& it = g.iterations;
   ASSERT_GE(it.size(), 2u);
-  EXPECT_LE(it[it.size() - 1].relative_gap, s.gap_tolerance);
-  EXPECT_LE(it[it.size() - 2].relative_gap, s.gap_tolerance);
+  // R = 1: no noise margin, the gap without the probe pedestrian (significant_gap.hpp).
+  EXPECT_LE(it[it.size() - 1].significant_gap, s.gap_tolerance);
+  EXPECT_LE(it[it.size() - 2].significant_gap, s.gap_tolerance);
   if (it.size() >= 3) {
-    EXPECT_GT(it[it.size() - 3].relative_gap, s.gap_tolerance);
+    EXPECT_GT(it[it.size() - 3].significant_gap, s.gap_tolerance);
   }
+  EXPECT_GE(it.back().relative_gap, it.back().significant_gap);
   // max_iterations always bounds the run.
   s.max_iterations = 3;
   s.gap_tolerance = -1.0;
@@ -333,9 +344,11 @@ TEST(AssignOutput, CsvHasOneRowPerIterationAndRoundTrips) {
   std::string line;
   std::getline(in, line);
   const auto header = split(line, ',');
-  ASSERT_EQ(header.size(), 7u + 3u * 4u);
-  EXPECT_EQ(header[7], "share_1");
-  EXPECT_EQ(header[18], "time_4");
+  ASSERT_EQ(header.size(), 9u + 3u * 4u);
+  EXPECT_EQ(header[5], "significant_gap");
+  EXPECT_EQ(header[6], "noise_floor");
+  EXPECT_EQ(header[9], "share_1");
+  EXPECT_EQ(header[20], "time_4");
   std::size_t rows = 0;
   while (std::getline(in, line)) {
     const auto f = split(line, ',');
@@ -343,11 +356,12 @@ TEST(AssignOutput, CsvHasOneRowPerIterationAndRoundTrips) {
     const IterationRecord& it = res.iterations[rows];
     EXPECT_EQ(std::stoi(f[0]), it.iteration);
     EXPECT_EQ(std::stod(f[4]), it.relative_gap);  // shortest round-trip formatting
+    EXPECT_EQ(std::stod(f[5]), it.significant_gap);
     for (int r = 0; r < 4; ++r) {
-      EXPECT_EQ(std::stod(f[7 + 3 * r]), it.shares[r]);
-      EXPECT_EQ(std::stoi(f[8 + 3 * r]), it.counts[r]);
-      if (std::isnan(it.mean_travel_time_s[r])) EXPECT_TRUE(f[9 + 3 * r].empty());
-      else EXPECT_EQ(std::stod(f[9 + 3 * r]), it.mean_travel_time_s[r]);
+      EXPECT_EQ(std::stod(f[9 + 3 * r]), it.shares[r]);
+      EXPECT_EQ(std::stoi(f[10 + 3 * r]), it.counts[r]);
+      if (std::isnan(it.mean_travel_time_s[r])) EXPECT_TRUE(f[11 + 3 * r].empty());
+      else EXPECT_EQ(std::stod(f[11 + 3 * r]), it.mean_travel_time_s[r]);
     }
     ++rows;
   }
@@ -515,7 +529,9 @@ TEST(CliAssign, SlicedFlowAndSeveralGroupsWritePerClassFiles) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "fig7.png"));  // Figs. 7 and 8: one class only
   const std::string gaps = read_file(dir / "out" / "gaps_eq.csv");
   EXPECT_EQ(gaps.substr(0, gaps.find('\n')),
-            "iteration,runs,relative_gap,overall_mean_s,mean_global_s,last_arrival_s,gap_g1,gap_g2,gap_c1,gap_c2,gap_c3,gap_c4");
+            "iteration,runs,relative_gap,significant_gap,noise_floor,overall_mean_s,mean_global_s,last_arrival_s,gap_g1,gap_g2,gap_c1,"
+            "gap_c2,gap_c3,gap_c4,significant_gap_c1,noise_floor_c1,significant_gap_c2,noise_floor_c2,significant_gap_c3,"
+            "noise_floor_c3,significant_gap_c4,noise_floor_c4");
   // One named group, default minimum (40): the 30 of the flow stay one class.
   ASSERT_EQ(run_cli("assign " + (dir / "two.json").string() + " --group inflow --slice 10 --init equal "
                     "--max-iterations 1 --replications 1 --threads 1 --out " + (dir / "one").string()),
