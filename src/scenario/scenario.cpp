@@ -731,6 +731,20 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file_la
 
 namespace {
 
+json dynamic_potential_json(const DynamicPotentialSettings& dp) {
+  json j{{"enabled", dp.enabled}, {"g", dp.g}, {"h", dp.h}, {"impact_percent", dp.impact_percent},
+         {"interval_s", dp.interval_s}, {"cell_size", dp.cell_size},
+         {"occupancy", occupancy_name(dp.occupancy)},
+         {"saturation_density", dp.saturation_density},
+         {"kernel_radius", dp.kernel_radius},
+         {"direction", dynamic_direction_name(dp.direction)},
+         {"count", dp.count_all ? "all" : "same-destination"},
+         {"queue", queue_estimate_name(dp.queue)},
+         {"specific_flow", dp.specific_flow}};
+  if (dp.look_ahead_m >= 0.0) j["look_ahead_m"] = dp.look_ahead_m;
+  return j;
+}
+
 std::string read_input(const std::filesystem::path& path) {
   try {
     return read_file(path);
@@ -848,17 +862,7 @@ std::string scenario_to_json(const Scenario& s) {
                             {"gap_tolerance", s.assignment.gap_tolerance},
                             {"slice_s", s.assignment.slice_s},
                             {"min_class_pedestrians", s.assignment.min_class_pedestrians}};
-  const DynamicPotentialSettings& dp = s.dynamic_potential;
-  root["dynamic_potential"] = json{{"enabled", dp.enabled}, {"g", dp.g}, {"h", dp.h}, {"impact_percent", dp.impact_percent},
-                                   {"interval_s", dp.interval_s}, {"cell_size", dp.cell_size},
-                                   {"occupancy", occupancy_name(dp.occupancy)},
-                                   {"saturation_density", dp.saturation_density},
-                                   {"kernel_radius", dp.kernel_radius},
-                                   {"direction", dynamic_direction_name(dp.direction)},
-                                   {"count", dp.count_all ? "all" : "same-destination"},
-                                   {"queue", queue_estimate_name(dp.queue)},
-                                   {"specific_flow", dp.specific_flow}};
-  if (dp.look_ahead_m >= 0.0) root["dynamic_potential"]["look_ahead_m"] = dp.look_ahead_m;
+  root["dynamic_potential"] = dynamic_potential_json(s.dynamic_potential);
   root["output"] = json{{"fps", s.output.fps},
                         {"density_times_s", s.output.density_times_s},
                         {"density", {{"lattice_m", s.output.density.lattice_m},
