@@ -344,7 +344,9 @@ Geometry parse_geometry(const Parser& P, const json& j, const std::string& ptr) 
           P.fail(join(ip, "polygon"), fmt::format("the point ({}, {}) lies outside the bounding box of the walkable area", q.x, q.y));
       const Vec2 up = P.point(sj["up"], join(ip, "up"));
       if (norm(up) < kGeometryTolerance_m) P.fail(join(ip, "up"), "the direction of ascent needs a length > 0");
-      st.up = (1.0 / norm(up)) * up;
+      // A vector already of unit length to rounding is kept as it is: normalising it again could
+      // move its last bit, and `validate --expand` must give back what it read.
+      st.up = std::abs(norm(up) - 1.0) <= 4.0 * std::numeric_limits<double>::epsilon() ? up : (1.0 / norm(up)) * up;
       st.up_factor = P.number(sj["speed_factor_up"], join(ip, "speed_factor_up"), kFactor);
       st.down_factor = P.number(sj["speed_factor_down"], join(ip, "speed_factor_down"), kFactor);
       g.stairs.push_back(std::move(st));

@@ -393,6 +393,33 @@ TEST(Scenario, RoundTripsThroughJson) {
   }
 }
 
+// A stair's `up` is stored at unit length, and expanding twice gives what expanding once gave: for
+// the shipped stair with up [1, 1] (normalising 1/√2 again once moved its last bit) and for
+// directions all round the circle and of lengths from 0.01 to 1e6.
+TEST(Scenario, StairDirectionExpandsToAFixedPoint) {
+  json j = json::parse(read_file(kScenarios / "stair-congestion.json"));
+  auto up_of = [](const std::string& text) {
+    return json::parse(text)["geometry"]["stairs"][0]["up"];
+  };
+  j["geometry"]["stairs"][0]["up"] = {1, 1};
+  const std::string once = scenario_to_json(parse_scenario(j.dump(), kFile));
+  const std::string twice = scenario_to_json(parse_scenario(once, kFile));
+  EXPECT_EQ(up_of(twice), up_of(once));
+  EXPECT_EQ(up_of(once)[0].get<double>(), up_of(once)[1].get<double>());
+  EXPECT_NEAR(up_of(once)[0].get<double>(), std::sqrt(0.5), 2e-16);
+  for (int k = 0; k < 360; ++k)
+    for (const double length : {0.01, 0.7, 1.0, 3.0, 1e6}) {
+      const double angle = k * (2.0 * 3.141592653589793 / 360.0) + 1e-3;
+      j["geometry"]["stairs"][0]["up"] = {length * std::cos(angle), length * std::sin(angle)};
+      const Scenario first = parse_scenario(j.dump(), kFile);
+      const Vec2 up = first.geometry.stairs[0].up;
+      EXPECT_NEAR(std::hypot(up.x, up.y), 1.0, 1e-15);
+      EXPECT_NEAR(std::atan2(up.y, up.x), std::atan2(std::sin(angle), std::cos(angle)), 1e-14);
+      const std::string expanded = scenario_to_json(first);
+      ASSERT_EQ(scenario_to_json(parse_scenario(expanded, kFile)), expanded) << k << " " << length;
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Rejected input: one test per rule, each checking file name and exact pointer.
 
