@@ -62,14 +62,26 @@ WallIndex::WallIndex(std::vector<Segment> walls, Box box, double cell_m, double 
   for (const auto& l : lists) bucket_items_.insert(bucket_items_.end(), l.begin(), l.end());
 }
 
+namespace {
+
+double distance2(const Segment& w, Vec2 p) {
+  const double t = closest_param(w, p);
+  const double dx = p.x - (w.a.x + t * (w.b.x - w.a.x)), dy = p.y - (w.a.y + t * (w.b.y - w.a.y));
+  return dx * dx + dy * dy;
+}
+
+}  // namespace
+
 double WallIndex::clearance(Vec2 p) const {
   double best2 = pad_ * pad_;
-  for (int s : near(p)) {
-    const Segment& w = walls_[s];
-    const double t = closest_param(w, p);
-    const double dx = p.x - (w.a.x + t * (w.b.x - w.a.x)), dy = p.y - (w.a.y + t * (w.b.y - w.a.y));
-    best2 = std::min(best2, dx * dx + dy * dy);
-  }
+  for (int s : near(p)) best2 = std::min(best2, distance2(walls_[s], p));
+  return std::sqrt(best2);
+}
+
+double WallIndex::clearance(Vec2 p, double reach) const {
+  if (reach <= pad_) return std::min(clearance(p), reach);
+  double best2 = reach * reach;
+  for (const Segment& w : walls_) best2 = std::min(best2, distance2(w, p));
   return std::sqrt(best2);
 }
 

@@ -32,6 +32,9 @@ class WallIndex {
 
   // Distance from p to the nearest wall segment within pad (pad if none is nearer).
   double clearance(Vec2 p) const;
+  // The same within `reach` (reach if none is nearer), for any reach: beyond pad every segment is
+  // looked at, so that a body wider than the index's pad is still placed against the real walls.
+  double clearance(Vec2 p, double reach) const;
 
  private:
   // Truncation instead of floor is the same after clamping to ≥ 0, and needs no libm call.

@@ -318,8 +318,9 @@ Run::Attributes Run::draw_attributes(int g, SplitMix64& rng) {
 }
 
 bool Run::may_stand(int g, Vec2 p, double radius) const {
+  const double needed = std::max(radius, model_.config().wall_clearance_m);
   return contains(sc_.geometry.areas[groups_[g].origin].polygon, p) && is_walkable(sc_.geometry, p) &&
-         model_.walls().clearance(p) >= std::max(radius, model_.config().wall_clearance_m);
+         model_.walls().clearance(p, needed) >= needed;
 }
 
 bool Run::try_place(int g, int k, double time, int max_tries) {
@@ -712,7 +713,7 @@ int Run::add_agent(const AddedAgent& added) {
   if (added.radius > 0.0) at.radius = added.radius;
   const Vec2 p = added.position;
   if (!is_walkable(sc_.geometry, p)) throw std::invalid_argument(fmt::format("add_agent: ({}, {}) is not walkable", p.x, p.y));
-  const double clearance = model_.walls().clearance(p), needed = std::max(at.radius, model_.config().wall_clearance_m);
+  const double needed = std::max(at.radius, model_.config().wall_clearance_m), clearance = model_.walls().clearance(p, needed);
   if (clearance < needed)
     throw std::invalid_argument(fmt::format("add_agent: ({}, {}) is {:.3f} m from a wall, closer than {:.3f} m", p.x, p.y,
                                             clearance, needed));

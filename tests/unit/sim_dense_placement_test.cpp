@@ -1,4 +1,4 @@
-// Initial placement up to the packing limit (issue #10, item 3): count groups at 4.5 P/m² (default
+// Initial placement up to the packing limit: count groups at 4.5 P/m² (default
 // radii) and 6 P/m² (radii 0.18-0.20 m) in a room with a door, above random sequential adsorption's
 // ~3.4 P/m². Checked against geometry directly (point in polygon, brute-force distances to every
 // wall segment and every other body), not against the placement code's own grids.
@@ -10,6 +10,10 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include "common/files.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/placement.hpp"
 #include "sim/simulation.hpp"
 #include "../support/sim_test_scenarios.hpp"
@@ -166,6 +170,49 @@ TEST(SimDensePlacement, AboveTheLimitTheErrorNamesIt) {
   const Placed p = run(at_limit, 1, 1);
   expect_valid_start(at_limit, p, static_cast<std::size_t>(named));
   EXPECT_THROW(simulate(build_world(dense_room(named + 1)), RunOptions{}), PlacementError);
+}
+
+// The shipped bottleneck with bodies of radius 0.45-0.5 m, wider than the model's wall index looks
+// (its pad is the 0.5 m wall range): the limit is still measured against the real walls.
+Scenario bottleneck_with_wide_bodies(int count) {
+  nlohmann::json j = nlohmann::json::parse(read_file(std::string(PEDROUTE_SOURCE_DIR) + "/scenarios/bottleneck.json"));
+  j["model"]["radius"] = {{"min", 0.45}, {"max", 0.5}};
+  j["demand"][0]["count"] = count;
+  return parse_scenario(j.dump(), "bottleneck-wide.json");
+}
+
+int named_maximum(const Scenario& sc) {
+  try {
+    simulate(build_world(sc), RunOptions{});
+  } catch (const PlacementError& e) {
+    const std::string what = e.what();
+    const auto at = what.find("at most ");
+    if (at == std::string::npos) return -1;
+    return std::stoi(what.substr(at + 8));
+  }
+  return -2;  // placed
+}
+
+// 150 such bodies do not fit the 7.5 m × 9 m room; the error names a maximum that places (checked
+// body by body against every wall and body), that is more than the 30 known to place and at most
+// what equal discs of the smallest radius reach on a hexagonal lattice over the whole room
+// (67.5 m² / (2√3 · 0.45²) = 96), and that the error for 20 % more names too.
+TEST(SimDensePlacement, BodiesWiderThanTheWallIndexPadHaveTheRealLimit) {
+  const int named = named_maximum(bottleneck_with_wide_bodies(150));
+  EXPECT_GT(named, 30);
+  EXPECT_LE(named, 96);
+  const World at_limit = build_world(bottleneck_with_wide_bodies(named));
+  for (std::uint64_t seed : {1, 2, 3}) {
+    RunOptions o;
+    o.seed = seed;
+    Simulation sim(at_limit, o);
+    const AgentsView v = sim.agents();
+    Placed p;
+    p.position.assign(v.position.begin(), v.position.end());
+    p.radius.assign(v.radius.begin(), v.radius.end());
+    expect_valid_start(at_limit, p, static_cast<std::size_t>(named));
+  }
+  EXPECT_EQ(named_maximum(bottleneck_with_wide_bodies(named * 6 / 5)), named);
 }
 
 // place_dense on its own: bodies of an earlier group are fixed obstacles, nobody overlaps them or
