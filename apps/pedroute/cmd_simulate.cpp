@@ -70,8 +70,12 @@ void add_simulate_command(CLI::App& app) {
                      fmt::format("{}: density at t = {:g} s (seed {})", s.name, m.time_s, args->seed));
     }
     const TimeStats global = travel_time_stats(result, false);
-    fmt::print("{}: {} pedestrians, {} arrived, mean travel time {:.1f} s, last arrival {:.1f} s{} -> {}\n", s.name,
-               result.pedestrians.size(), global.count, global.mean, result.last_arrival_s(),
+    // Without arrivals there is no travel time to state (summary.json has null).
+    const std::string arrivals =
+        global.count == 0 ? std::string("nobody arrived")
+                          : fmt::format("{} arrived, mean travel time {:.1f} s, last arrival {:.1f} s", global.count,
+                                        global.mean, result.last_arrival_s());
+    fmt::print("{}: {} pedestrians, {}{} -> {}\n", s.name, result.pedestrians.size(), arrivals,
                result.timed_out ? fmt::format(" (stopped at {:g} s with {} present)", result.end_time_s, result.present_at_end) : "",
                out.string());
     const std::vector<int> exits = destination_areas(world);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "../support/cli.hpp"
@@ -49,6 +50,35 @@ TEST(CliSimulate, BrokenScenarioIsExitStatus2AndWritesNothing) {
   std::ofstream(dir / "bad.json") << R"({"geometry": {"walkable": [[[0,0],[1,0]]]}})";
   EXPECT_EQ(run_cli("simulate " + (dir / "bad.json").string() + " --out " + (dir / "out").string()), 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "summary.json"));
+  std::filesystem::remove_all(dir);
+}
+
+// The last line states the travel time summary.json holds, and "nobody arrived" when it holds null
+// (the corridor's walker needs 26-34 s; stopped at 2 s, nobody has arrived).
+TEST(CliSimulate, LastLineStatesTheMeanTravelTimeOrNobodyArrived) {
+  const auto dir = std::filesystem::temp_directory_path() / "pedroute_cli_simulate_last_line";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ifstream in(std::string(PEDROUTE_SOURCE_DIR) + "/scenarios/corridor.json");
+  nlohmann::json scenario = nlohmann::json::parse(in);
+  for (const double max_time_s : {2.0, 60.0}) {
+    scenario["model"]["max_time_s"] = max_time_s;
+    std::ofstream(dir / "corridor.json") << scenario.dump();
+    const auto run = test_support::run_cli_output("simulate " + (dir / "corridor.json").string() +
+                                                  " --no-trajectories --out " + (dir / "out").string());
+    ASSERT_EQ(run.status, 0) << run.err;
+    std::ifstream summary_file(dir / "out" / "summary.json");
+    const auto summary = nlohmann::json::parse(summary_file);
+    EXPECT_EQ(run.out.find("nan"), std::string::npos) << run.out;
+    if (summary["mean_travel_time_s"].is_null()) {
+      EXPECT_EQ(max_time_s, 2.0);
+      EXPECT_NE(run.out.find("1 pedestrians, nobody arrived (stopped at 2 s with 1 present)"), std::string::npos) << run.out;
+    } else {
+      EXPECT_EQ(max_time_s, 60.0);
+      const std::string mean = fmt::format("mean travel time {:.1f} s", summary["mean_travel_time_s"].get<double>());
+      EXPECT_NE(run.out.find("1 arrived, " + mean), std::string::npos) << run.out;
+    }
+  }
   std::filesystem::remove_all(dir);
 }
 
