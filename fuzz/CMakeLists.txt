@@ -1,5 +1,5 @@
-# libFuzzer target for the scenario parser and validator, with AddressSanitizer and UBSan (clang only:
-# `cmake --preset fuzz`; fuzz/run.sh builds and runs it; docs/robustness.md).
+# libFuzzer targets, with AddressSanitizer and UBSan (clang only: `cmake --preset fuzz`; fuzz/run.sh
+# builds and runs them; docs/robustness.md): the scenario parser and validator, and the run.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "PEDROUTE_FUZZ needs clang: cmake --preset fuzz")
 endif()
@@ -36,3 +36,18 @@ target_compile_options(pedroute_scenario_fuzzer PRIVATE ${FUZZ_FLAGS} -g -O1 -fn
 target_link_options(pedroute_scenario_fuzzer PRIVATE ${FUZZ_FLAGS})
 target_link_libraries(pedroute_scenario_fuzzer PRIVATE Boost::headers nlohmann_json::nlohmann_json fmt::fmt)
 set_target_properties(pedroute_scenario_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The run adds the simulator and what it builds its world with (the parser's files are in the list).
+find_package(TBB REQUIRED)
+file(GLOB FUZZ_RUN_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/src/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/dynamic/*.cpp ${CMAKE_SOURCE_DIR}/src/model/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/field/*.cpp ${CMAKE_SOURCE_DIR}/src/geometry/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/common/apportion.cpp ${CMAKE_SOURCE_DIR}/src/common/statistics.cpp)
+list(APPEND FUZZ_RUN_SOURCES ${FUZZ_LIBRARY_SOURCES})
+list(REMOVE_DUPLICATES FUZZ_RUN_SOURCES)
+add_executable(pedroute_run_fuzzer ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cpp ${FUZZ_RUN_SOURCES})
+target_include_directories(pedroute_run_fuzzer PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(pedroute_run_fuzzer PRIVATE ${FUZZ_FLAGS} -g -O1 -fno-math-errno)
+target_link_options(pedroute_run_fuzzer PRIVATE ${FUZZ_FLAGS})
+target_link_libraries(pedroute_run_fuzzer PRIVATE Boost::headers nlohmann_json::nlohmann_json fmt::fmt TBB::tbb)
+set_target_properties(pedroute_run_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -45,8 +45,9 @@ add_test(NAME viewer_in_browser
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer_test)
 set_tests_properties(viewer_in_browser PROPERTIES LABELS browser TIMEOUT 300)
 
-# Fuzzing in the quick CI run: fuzz/run.sh builds the clang target (preset "fuzz"), replays the
-# committed regressions and runs a fixed budget from the seed corpus (docs/robustness.md).
+# Fuzzing in the quick CI run: fuzz/run.sh builds the clang targets (preset "fuzz", the parser and the
+# run), replays each one's committed regressions and fuzzes it about 45 s from the seed corpus with a
+# fresh seed, which it prints (docs/robustness.md).
 add_test(NAME fuzz_scenario_quick COMMAND ${CMAKE_SOURCE_DIR}/fuzz/run.sh quick)
 set_tests_properties(fuzz_scenario_quick PROPERTIES LABELS fuzz TIMEOUT 900)
 

@@ -26,7 +26,7 @@ class DiscGrid {
     for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
     items_.resize(centres.size());
     std::vector<int> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t k = 0; k < centres.size(); ++k) items_[fill[key[k]]++] = {centres[k], radii[k], static_cast<int>(k)};
+    for (std::size_t k = 0; k < centres.size(); ++k) items_[fill[key[k]]++] = {{centres[k], radii[k]}, static_cast<int>(k)};
   }
   // Calls fn(disc, index) for every disc whose cell meets the square of half-width reach round p.
   template <class Fn>

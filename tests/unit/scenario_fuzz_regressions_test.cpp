@@ -1,6 +1,7 @@
-// Every input the fuzzer ever turned into a crash (fuzz/regressions/) and every seed of its corpus
-// gets the fuzz target's verdict here too, in the ordinary build: a Scenario whose --expand output
-// parses back to itself, or a ScenarioError naming the file and a JSON pointer — nothing else.
+// Every input the fuzzers ever turned into a failure (fuzz/regressions/, the parser's and the run's)
+// and every seed of the corpus gets the parser target's verdict here too, in the ordinary build: a
+// Scenario whose --expand output parses back to itself, or a ScenarioError naming the file and a
+// JSON pointer — nothing else. (What the run's inputs broke further on has its own unit test.)
 #include <filesystem>
 #include <string>
 
@@ -17,7 +18,7 @@ namespace fs = std::filesystem;
 int check_every_input_in(const fs::path& dir) {
   int count = 0;
   for (const auto& entry : fs::directory_iterator(dir)) {
-    if (!entry.is_regular_file()) continue;
+    if (!entry.is_regular_file() || entry.path().extension() != ".json") continue;
     ++count;
     SCOPED_TRACE(entry.path().string());
     const std::string text = read_file(entry.path());
@@ -37,10 +38,11 @@ int check_every_input_in(const fs::path& dir) {
   return count;
 }
 
-// Inputs that once ended otherwise (exit 1, a crash): coordinates near the largest double, a number
-// beyond double range, a grid past 2^31 cells; and whatever the fuzzer finds later.
+// Inputs that once ended otherwise (exit 1, a crash, an --expand that moved): coordinates near the
+// largest double, a number beyond double range, a grid past 2^31 cells, a stair's `up` of length √2;
+// and whatever the fuzzers find later.
 TEST(FuzzInputs, RegressionsEndInAScenarioOrAPointedError) {
-  EXPECT_GE(check_every_input_in(fs::path(PEDROUTE_SOURCE_DIR) / "fuzz" / "regressions"), 3);
+  EXPECT_GE(check_every_input_in(fs::path(PEDROUTE_SOURCE_DIR) / "fuzz" / "regressions" / "scenario"), 4);
 }
 
 TEST(FuzzInputs, SeedCorpusEndsInAScenarioOrAPointedError) {
