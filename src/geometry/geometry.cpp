@@ -8,6 +8,7 @@
 
 #define BOOST_ALLOW_DEPRECATED_HEADERS
 #include <boost/geometry.hpp>
+#include <fmt/format.h>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #include <boost/geometry/geometries/multi_polygon.hpp>
@@ -220,6 +221,13 @@ std::string polygon_problem(const Polygon& polygon) {
   if (polygon.outer.size() < 3) return "a polygon needs at least 3 points";
   for (const Ring& h : polygon.holes)
     if (h.size() < 3) return "a hole needs at least 3 points";
+  // Boost rescales to integers by the outer ring's box only: a hole vertex far outside it overflows
+  // the 64-bit determinants (undefined behaviour). Such a hole is invalid anyway.
+  const Box outer = bounding_box(polygon);  // of the outer ring
+  for (const Ring& h : polygon.holes)
+    for (const Vec2 q : h)
+      if (q.x < outer.min.x || q.x > outer.max.x || q.y < outer.min.y || q.y > outer.max.y)
+        return fmt::format("the hole point ({}, {}) lies outside the outer ring", q.x, q.y);
   const BPolygon b = to_boost(polygon);
   std::string message;
   try {

@@ -145,6 +145,15 @@ TEST(Geometry, PolygonProblemNamesBowTiesAndTooFewPoints) {
   EXPECT_NE(polygon_problem({{{0, 0}, {1, 0}}, {}}), "");
 }
 
+// A hole reaching far beyond its outer ring (found by the run fuzzer: Boost's integer rescaling, set
+// by the outer ring's box, overflowed) is named before Boost sees it; one inside stays valid.
+TEST(Geometry, PolygonProblemNamesAHoleOutsideTheOuterRing) {
+  const Polygon far{{{0, 0}, {30, 0}, {30, 10}, {0, 3}}, {{{14, 4}, {16, -1e7}, {16, 10}, {14, 6}}}};
+  EXPECT_EQ(polygon_problem(far), "the hole point (16, -10000000) lies outside the outer ring");
+  const Polygon near{{{0, 0}, {30, 0}, {30, 10}, {0, 10}}, {{{14, 4}, {16, 4}, {16, 6}, {14, 6}}}};
+  EXPECT_EQ(polygon_problem(near), "");
+}
+
 TEST(GeometryCleanup, RedundantPointsGoWithinTheToleranceOnly) {
   const double tol = kGeometryTolerance_m;
   // A square with a repeated corner, a point on an edge and a spike lower than the tolerance.
