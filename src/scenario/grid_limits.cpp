@@ -38,6 +38,27 @@ void check_grid(const Geometry& geometry, double h, int fields, double limit_mb,
                                   what, cells, bytes_text(bytes), bytes, std::max(1, fields), limit_mb, fits));
 }
 
+// The density maps' lattice (sim/density.hpp) spans the potential grid: per map and lattice point a
+// density and a running sum (16 B). Each time of output.density_times_s (at least one: the command
+// line can ask for maps) holds one map for the whole run.
+void check_density_lattice(const Scenario& scenario, const std::string& file_label) {
+  const double h = scenario.output.density.lattice_m;
+  const Box box = bounding_box(scenario.geometry);
+  const GridSize size = grid_size(box, h);
+  const double maps = static_cast<double>(std::max<std::size_t>(1, scenario.output.density_times_s.size()));
+  const double limit_mb = scenario.grid.memory_limit_mb;
+  const double bytes = 16.0 * static_cast<double>(size.cells()) * maps;
+  if (grid_is_addressable(size) && bytes <= limit_mb * 1e6) return;
+  const double area = std::max(box.max.x - box.min.x, 1e-3) * std::max(box.max.y - box.min.y, 1e-3);
+  const double fits = std::ceil(std::sqrt(16.0 * maps * area / (limit_mb * 1e6)) * 1000.0) / 1000.0;
+  throw ScenarioError(file_label, "/output/density/lattice_m",
+                      fmt::format("the density maps' lattice would have {} x {} = {} points of {} m and need about {} "
+                                  "for {:g} map(s), above the memory limit of {} MB (grid.memory_limit_mb); a lattice "
+                                  "of {} m would fit",
+                                  size.nx, size.ny, size.cells(), h, bytes_text(static_cast<std::uint64_t>(std::min(bytes, 1.8e19))),
+                                  maps, limit_mb, std::max(fits, 0.001)));
+}
+
 }  // namespace
 
 void validate_grid_size(const Scenario& scenario, const std::string& file_label) {
@@ -52,6 +73,7 @@ void validate_grid_size(const Scenario& scenario, const std::string& file_label)
   // The dynamic potential can be switched on from the command line, so its grid is checked always.
   check_grid(scenario.geometry, scenario.dynamic_potential.cell_size, destinations, scenario.grid.memory_limit_mb,
              file_label, "/dynamic_potential/cell_size", "dynamic potential's grid");
+  check_density_lattice(scenario, file_label);
 }
 
 }  // namespace pedroute

@@ -43,6 +43,7 @@ int check_every_input_in(const fs::path& dir) {
 // and whatever the fuzzers find later.
 TEST(FuzzInputs, RegressionsEndInAScenarioOrAPointedError) {
   EXPECT_GE(check_every_input_in(fs::path(PEDROUTE_SOURCE_DIR) / "fuzz" / "regressions" / "scenario"), 4);
+  check_every_input_in(fs::path(PEDROUTE_SOURCE_DIR) / "fuzz" / "regressions" / "run");
 }
 
 TEST(FuzzInputs, SeedCorpusEndsInAScenarioOrAPointedError) {

@@ -1,5 +1,5 @@
-// Large scenarios are refused before anything is allocated, with the file, the pointer, the cells,
-// the bytes and a cell size that fits — and that cell size does fit while one millimetre less does
+// Large scenarios (grids, density lattices) are refused before anything is allocated, with the file,
+// the pointer, the cells, the bytes and a cell size that fits — and that cell size does fit while one millimetre less does
 // not. Grids past 2^31 cells (more than int indices address) and coordinates near the largest
 // double are clean errors, not crashes.
 #include <cstdio>
@@ -85,6 +85,27 @@ TEST(GridLimits, DynamicPotentialGridIsCheckedToo) {
   json j = hall(200);
   j["dynamic_potential"]["cell_size"] = 0.001;  // 2e5 x 2e5 cells
   EXPECT_EQ(error_of(j).pointer(), "/dynamic_potential/cell_size");
+}
+
+// The density maps' lattice (16 B per point and map, one map per density time) is refused at its
+// pointer before a run allocates it (found by the run fuzzer: 1 mm over the case study asked for
+// 29 GB), with a lattice that fits, and that fits while one millimetre less does not.
+TEST(GridLimits, DensityLatticeIsCheckedWithALatticeThatFits) {
+  json j = hall(100);
+  j["grid"]["memory_limit_mb"] = 100;
+  j["output"]["density_times_s"] = {10, 20};
+  j["output"]["density"]["lattice_m"] = 0.01;
+  const ScenarioError e = error_of(j);
+  EXPECT_EQ(e.pointer(), "/output/density/lattice_m");
+  EXPECT_TRUE(has(e.reason(), "10000 x 10000 = 100000000 points of 0.01 m")) << e.reason();
+  EXPECT_TRUE(has(e.reason(), "3.2 GB for 2 map(s)")) << e.reason();  // 1e8 x 16 B x 2
+  const std::size_t at = e.reason().find("a lattice of ");
+  ASSERT_NE(at, std::string::npos) << e.reason();
+  const double fits = std::stod(e.reason().substr(at + 13));
+  j["output"]["density"]["lattice_m"] = fits;
+  EXPECT_NO_THROW(parse_scenario(j.dump(), "big.json"));
+  j["output"]["density"]["lattice_m"] = fits - 0.001;
+  EXPECT_EQ(error_of(j).pointer(), "/output/density/lattice_m");
 }
 
 TEST(GridLimits, CoordinatesNearTheLargestDoubleAreAnErrorAtThePoint) {
