@@ -47,7 +47,9 @@ list(APPEND FUZZ_RUN_SOURCES ${FUZZ_LIBRARY_SOURCES})
 list(REMOVE_DUPLICATES FUZZ_RUN_SOURCES)
 add_executable(pedroute_run_fuzzer ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cpp ${FUZZ_RUN_SOURCES})
 target_include_directories(pedroute_run_fuzzer PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_compile_options(pedroute_run_fuzzer PRIVATE ${FUZZ_FLAGS} -g -O1 -fno-math-errno)
+# Without comparison tracing: in the fields' and the model's loops it cost a fifth of the time and
+# guides nothing (the mutator sets the values); edge coverage stays.
+target_compile_options(pedroute_run_fuzzer PRIVATE ${FUZZ_FLAGS} -fno-sanitize-coverage=trace-cmp -g -O1 -fno-math-errno)
 target_link_options(pedroute_run_fuzzer PRIVATE ${FUZZ_FLAGS})
 target_link_libraries(pedroute_run_fuzzer PRIVATE Boost::headers nlohmann_json::nlohmann_json fmt::fmt TBB::tbb)
 set_target_properties(pedroute_run_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
