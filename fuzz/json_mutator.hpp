@@ -81,10 +81,12 @@ inline json mutate_number(const json& j, Rng& rng) {
   return y;
 }
 
-// Words of the scenario format a string may become (kinds, types, distributions, occupancy modes).
-inline constexpr std::array<const char*, 14> kWords{"origin", "destination", "intermediate", "measurement", "M30-50",
-                                                    "F30-50", "uniform", "normal", "density", "bodies", "circular",
-                                                    "elliptical", "exit", "room"};
+// Words of the scenario format a string may become (area kinds, built-in types, distributions,
+// presets, the dynamic potential's choices).
+inline constexpr std::array<const char*, 17> kWords{
+    "origin",      "destination",  "intermediate", "measurement", "M30-50",       "F30-50",
+    "uniform",     "normal",       "viswalk",      "johansson-circular",          "johansson-elliptical-2",
+    "density",     "body-centre",  "body-overlap", "delay-ahead", "travel-time",  "all"};
 
 // Another string of the same label (an area kind, a type name), an area's name (what origins and
 // destinations refer to), a word of the format, or one character fewer.

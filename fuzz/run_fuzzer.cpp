@@ -1,7 +1,7 @@
 // libFuzzer target for the run (docs/robustness.md): an input that parses and validates is capped to
 // a few pedestrians, a few simulated seconds and a small grid (validated again, so that the capped
 // scenario is itself a valid one), then simulated twice, on one thread and on two. After every step:
-// positions and velocities are finite, every centre is on the walkable area, nobody is lost (created
+// positions and velocities are finite, every centre is on the walkable region, nobody is lost (created
 // = arrived + present); the two runs must agree bit for bit. A crash, a sanitizer report or a broken
 // property is a failure; a crowd that does not fit its origin (PlacementError) is an answer.
 #include <algorithm>
@@ -82,13 +82,20 @@ void mix(std::uint64_t& h, const T& value) {
   for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
 }
 
-void check_step(const Simulation& sim, const World& world, std::uint64_t& trace) {
+// The walkable region the walls bound (polygons joined and snapped within the geometry tolerance,
+// obstacles cut out): what a pedestrian must stay in. The raw polygons can leave gaps below 1 mm
+// that the region closes.
+bool on_walkable_region(const std::vector<Polygon>& region, Vec2 p) {
+  return std::any_of(region.begin(), region.end(), [&](const Polygon& piece) { return contains(piece, p); });
+}
+
+void check_step(const Simulation& sim, const std::vector<Polygon>& region, std::uint64_t& trace) {
   const AgentsView a = sim.agents();
   for (std::size_t k = 0; k < a.size(); ++k) {
     const Vec2 p = a.position[k], v = a.velocity[k];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(v.x) || !std::isfinite(v.y))
       fail("pedestrian " + std::to_string(a.id[k]) + " has a non-finite position or velocity at t = " + std::to_string(sim.time_s()));
-    if (!is_walkable(world.input.geometry, p))
+    if (!on_walkable_region(region, p))
       fail("pedestrian " + std::to_string(a.id[k]) + " left the walkable area at t = " + std::to_string(sim.time_s()) +
            ": (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")");
     mix(trace, a.id[k]), mix(trace, p), mix(trace, v);
@@ -101,15 +108,15 @@ void check_step(const Simulation& sim, const World& world, std::uint64_t& trace)
 }
 
 // The run's trace: a hash of every step's state and of the final records.
-std::uint64_t run(const World& world, std::uint64_t seed, int threads) {
+std::uint64_t run(const World& world, const std::vector<Polygon>& region, std::uint64_t seed, int threads) {
   RunOptions options;
   options.seed = seed;
   options.threads = threads;
   options.density_times_s = world.input.output.density_times_s;
   Simulation sim(world, options);
   std::uint64_t trace = fnv1a("");
-  check_step(sim, world, trace);
-  while (sim.step()) check_step(sim, world, trace);
+  check_step(sim, region, trace);
+  while (sim.step()) check_step(sim, region, trace);
   const RunResult result = sim.finish();
   for (const PedestrianRecord& r : result.pedestrians) mix(trace, r.arrival_s), mix(trace, r.created_s), mix(trace, r.exit);
   mix(trace, result.end_time_s), mix(trace, result.present_at_end);
@@ -153,10 +160,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!cap(s)) return -1;  // not added to the corpus
   ++reach.capped_valid;
   const World world = build_world(static_cast<const SimulationInput&>(s));
+  const std::vector<Polygon> region = polygons_from_wkt(world.walkable_wkt);
   const std::uint64_t seed = fnv1a(text);
   try {
-    const std::uint64_t one = run(world, seed, 1);
-    if (run(world, seed, 2) != one) fail("two runs of the same scenario and seed differ");
+    const std::uint64_t one = run(world, region, seed, 1);
+    if (run(world, region, seed, 2) != one) fail("two runs of the same scenario and seed differ");
     ++reach.placed;
   } catch (const PlacementError&) {
   }
