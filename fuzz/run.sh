@@ -2,9 +2,10 @@
 # Builds the libFuzzer targets (preset "fuzz", clang) and runs them (docs/robustness.md):
 #   scenario  the parser and validator        run  the simulation of what validates
 #
-#   fuzz/run.sh quick [SEED]            what `make test` runs: each target replays its committed
-#                                       regressions, then fuzzes about 45 s from the seed corpus with
-#                                       SEED (default: a fresh one, printed), in a fresh working corpus
+#   fuzz/run.sh quick [SEED] [TARGET]   what `make test` runs: each target replays its committed
+#                                       regressions, then runs a fixed number of executions (about 45 s
+#                                       each) from the seed corpus with SEED (default: a fresh one,
+#                                       printed), in a fresh working corpus
 #   fuzz/run.sh SECONDS [SEED] [TARGET] a longer search, both targets side by side (or only TARGET),
 #                                       logs in build/fuzz/TARGET.log, new inputs in
 #                                       build/fuzz/corpus/TARGET, crashes in build/fuzz/TARGET-crash-*:
@@ -33,7 +34,10 @@ fuzz_one() {  # target budget
   if [ "$2" = quick ]; then
     local work
     work=$(mktemp -d build/fuzz/quick-$target.XXXXXX)
-    "$fuzzer" "${common[@]}" -artifact_prefix="build/fuzz/$target-" -max_total_time=45 "$work" "$seeds"
+    # A count, not a time, so that the same seed replays the same executions (2 minutes at most).
+    local runs=4000
+    if [ "$target" = run ]; then runs=1000; fi
+    "$fuzzer" "${common[@]}" -artifact_prefix="build/fuzz/$target-" -runs=$runs -max_total_time=120 "$work" "$seeds"
     rm -rf "$work"
   else
     mkdir -p "build/fuzz/corpus/$target"
