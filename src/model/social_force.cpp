@@ -58,9 +58,10 @@ void SocialForceModel::find_neighbours(const AgentState& now) {
       const Vec2 v = now.velocity[a];
       const std::size_t pid = static_cast<std::size_t>(now.id[a]);
       const double hint = hint_[pid] + (std::sqrt(v.x * v.x + v.y * v.y) * config_.dt_s + max_move_) * (1.0 + 1e-9) + 1e-9;
-      Neighbour* nb = &neighbours_[static_cast<std::size_t>(a) * max_k_];
+      // data(), not [], so that with neighbours 0 everywhere (no list at all) nothing is dereferenced.
+      Neighbour* nb = neighbours_.data() + static_cast<std::size_t>(a) * max_k_;
       const int k = grid_.nearest(a, P.neighbours, P.search_radius, hint, nb);
-      hint_[pid] = k == P.neighbours ? std::sqrt(nb[k - 1].dist2) : P.search_radius;
+      hint_[pid] = k > 0 && k == P.neighbours ? std::sqrt(nb[k - 1].dist2) : P.search_radius;
       neighbour_count_[a] = k;
     }
   });

@@ -218,6 +218,35 @@ TEST(SocialForceModel, AccelerationIsDrivingPlusTheTestedPairTerms) {
   }
 }
 
+// With neighbours 0 (a valid setting: nobody reacts to anybody) the acceleration is the driving term
+// alone, however close the others stand, step after step. Found by the run fuzzer: the neighbour
+// search then read a distance from before an empty list (a segmentation fault, `simulate` too).
+TEST(SocialForceModel, NoNeighboursMeansOnlyTheDrivingTerm) {
+  SocialForceParams p;
+  p.noise = 0.0;
+  p.neighbours = 0;
+  const ModelConfig c;
+  const Box box{{-10, -10}, {10, 10}};
+  const WallIndex walls = model_wall_index({}, box, {{p}}, c);
+  SocialForceModel model({p}, walls, box, c);
+  std::vector<int> id{0, 1, 2}, type{0, 0, 0};
+  std::vector<Vec2> pos{{0, 0}, {0.3, 0}, {0, 0.3}}, vel{{1.0, 0.1}, {-0.5, 0.2}, {0, 0}}, des{{1, 0}, {-1, 0}, {0, 1}};
+  std::vector<Vec2> pos2(3), vel2(3);
+  const std::vector<double> v0{1.3, 1.1, 1.2}, rad{0.22, 0.25, 0.2};
+  for (long step = 0; step < 3; ++step) {
+    const AgentState state{id, pos, vel, des, v0, rad, type};
+    model.find_neighbours(state);
+    for (int a = 0; a < 3; ++a) {
+      const Vec2 expected = (1.0 / p.tau_s) * (v0[a] * des[a] - vel[a]);
+      const Vec2 acc = model.acceleration(state, a, step);
+      EXPECT_DOUBLE_EQ(acc.x, expected.x) << "agent " << a << ", step " << step;
+      EXPECT_DOUBLE_EQ(acc.y, expected.y) << "agent " << a << ", step " << step;
+    }
+    model.step(state, step, {pos2, vel2});
+    std::swap(pos, pos2), std::swap(vel, vel2);
+  }
+}
+
 // An agent driven straight into a wall at full force never crosses it and keeps the clearance.
 TEST(SocialForceModel, HardWallConstraintHoldsUnderPush) {
   SocialForceParams p;
