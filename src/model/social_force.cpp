@@ -75,7 +75,7 @@ Vec2 SocialForceModel::acceleration(const AgentState& now, int a, long step, dou
   double ax = (now.v0[a] * e.x - v.x) / P.tau_s;
   double ay = (now.v0[a] * e.y - v.y) / P.tau_s;
 
-  const Neighbour* nb = &neighbours_[static_cast<std::size_t>(a) * max_k_];
+  const Neighbour* nb = neighbours_.data() + static_cast<std::size_t>(a) * max_k_;  // as in find_neighbours
   const int n = neighbour_count_[a];
   const double inv_b_iso = 1.0 / P.b_iso, inv_b_mean = 1.0 / P.b_mean;
   const Vec2 c_v{P.stepping_space_s * v.x, P.stepping_space_s * v.y};  // for the stepping space
