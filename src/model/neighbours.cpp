@@ -143,10 +143,10 @@ int NeighbourGrid::nearest_within(int self, int k, double cut, Neighbour* out) c
   // per row); anything outside it is farther than cut in x or in y. The block is widened by 1 nm
   // so that rounding in the cell arithmetic cannot drop an agent at exactly the cut.
   const double reach = cut + 1e-9;
-  const int ilo = std::clamp(static_cast<int>((p.x - reach - x0_) * inv_h_), 0, nx_ - 1);
-  const int ihi = std::clamp(static_cast<int>((p.x + reach - x0_) * inv_h_), 0, nx_ - 1);
-  const int jlo = std::clamp(static_cast<int>((p.y - reach - y0_) * inv_h_), 0, ny_ - 1);
-  const int jhi = std::clamp(static_cast<int>((p.y + reach - y0_) * inv_h_), 0, ny_ - 1);
+  // Clamped before the conversion, so that any cut (up to 1e300) stays a defined int.
+  auto cell = [](double c, int n) { return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(n - 1))); };
+  const int ilo = cell((p.x - reach - x0_) * inv_h_, nx_), ihi = cell((p.x + reach - x0_) * inv_h_, nx_);
+  const int jlo = cell((p.y - reach - y0_) * inv_h_, ny_), jhi = cell((p.y + reach - y0_) * inv_h_, ny_);
   KBest best(out, k, cut * cut);
   const double* xs = sorted_x_.data();
   const double* ys = sorted_y_.data();
@@ -171,7 +171,8 @@ int NeighbourGrid::nearest(int self, int k, double radius, Neighbour* out) const
   const double* ys = sorted_y_.data();
   const int* order = order_.data();
   auto scan = [&](int s, int e) { best.scan(xs, ys, order, s, e, p, self); };
-  const int max_ring = static_cast<int>(std::ceil(radius * inv_h_)) + 1;
+  // Rings past the grid's larger side hold no cell: the bound keeps a huge radius a defined int.
+  const int max_ring = static_cast<int>(std::min(std::ceil(radius * inv_h_), static_cast<double>(std::max(nx_, ny_)))) + 1;
   for (int ring = 0; ring <= max_ring; ++ring) {
     const int j0 = cj - ring, j1 = cj + ring;
     const int ilo = std::max(0, ci - ring), ihi = std::min(nx_ - 1, ci + ring);

@@ -38,7 +38,7 @@ TEST(NeighbourGridWithin, MatchesBruteForce) {
   NeighbourGrid grid({{0, 0}, {20, 8}}, 1.0);
   grid.build(pos);
   for (int k : {1, 8, 20})
-    for (double cut : {0.3, 1.1, 2.7})
+    for (double cut : {0.3, 1.1, 2.7, 1e300})  // 1e300: the block clamped before the int conversion
       for (int a = 0; a < 900; a += 5) expect_brute_force(pos, grid, a, k, cut);
 }
 
@@ -61,7 +61,9 @@ TEST(NeighbourGrid, MatchesBruteForceKNearest) {
   NeighbourGrid grid({{0, 0}, {30, 12}}, 1.0);
   grid.build(pos);
   for (int k : {1, 8, 20}) {
-    for (double radius : {0.7, 2.0, 5.0}) {
+    // Up to a radius far past the grid (1e300, which the format allows: found by the run fuzzer,
+    // whose ring count then overflowed an int and the search found nobody).
+    for (double radius : {0.7, 2.0, 5.0, 1e6, 1e300}) {
       for (int a = 0; a < 700; a += 7) {
         std::vector<std::pair<double, int>> all;
         for (int b = 0; b < 700; ++b) {
