@@ -58,9 +58,10 @@ void SocialForceModel::find_neighbours(const AgentState& now) {
       const Vec2 v = now.velocity[a];
       const std::size_t pid = static_cast<std::size_t>(now.id[a]);
       const double hint = hint_[pid] + (std::sqrt(v.x * v.x + v.y * v.y) * config_.dt_s + max_move_) * (1.0 + 1e-9) + 1e-9;
-      Neighbour* nb = &neighbours_[static_cast<std::size_t>(a) * max_k_];
+      // data(), not [], so that with neighbours 0 everywhere (no list at all) nothing is dereferenced.
+      Neighbour* nb = neighbours_.data() + static_cast<std::size_t>(a) * max_k_;
       const int k = grid_.nearest(a, P.neighbours, P.search_radius, hint, nb);
-      hint_[pid] = k == P.neighbours ? std::sqrt(nb[k - 1].dist2) : P.search_radius;
+      hint_[pid] = k > 0 && k == P.neighbours ? std::sqrt(nb[k - 1].dist2) : P.search_radius;
       neighbour_count_[a] = k;
     }
   });
@@ -74,7 +75,7 @@ Vec2 SocialForceModel::acceleration(const AgentState& now, int a, long step, dou
   double ax = (now.v0[a] * e.x - v.x) / P.tau_s;
   double ay = (now.v0[a] * e.y - v.y) / P.tau_s;
 
-  const Neighbour* nb = &neighbours_[static_cast<std::size_t>(a) * max_k_];
+  const Neighbour* nb = neighbours_.data() + static_cast<std::size_t>(a) * max_k_;  // as in find_neighbours
   const int n = neighbour_count_[a];
   const double inv_b_iso = 1.0 / P.b_iso, inv_b_mean = 1.0 / P.b_mean;
   const Vec2 c_v{P.stepping_space_s * v.x, P.stepping_space_s * v.y};  // for the stepping space
