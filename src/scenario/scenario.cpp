@@ -16,6 +16,7 @@
 #include "common/files.hpp"
 #include "geometry/cleanup.hpp"
 #include "geometry/tolerance.hpp"
+#include "model/social_force.hpp"
 #include "scenario/json_reader.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/suggestion.hpp"
@@ -159,7 +160,8 @@ void parse_parameters(const Parser& P, const json& j, const std::string& ptr, So
   P.opt(j, ptr, "b_mean", p.b_mean, kPositive);
   P.opt(j, ptr, "vd_s", p.vd_s, kNonNegative);
   P.opt(j, ptr, "noise", p.noise, kNonNegative);
-  P.opt(j, ptr, "neighbours", p.neighbours, kNonNegative);
+  // The model keeps at most kMaxNeighbours per pedestrian (and refuses more when it is built).
+  P.opt(j, ptr, "neighbours", p.neighbours, {0.0, static_cast<double>(kMaxNeighbours)});
   P.opt(j, ptr, "search_radius", p.search_radius, kPositive);
   P.opt(j, ptr, "a_wall", p.a_wall, kNonNegative);
   P.opt(j, ptr, "b_wall", p.b_wall, kPositive);

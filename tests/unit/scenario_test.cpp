@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/demand.hpp"
+#include "sim/simulation.hpp"
 #include <nlohmann/json.hpp>
 
 #include "field/distance_field.hpp"
@@ -468,6 +469,17 @@ TEST(ScenarioRejects, UnknownKeysWithSuggestion) {
   j = base();
   j["demand"][0]["cuont"] = 3;
   rejected(j, "/demand/0/cuont");
+}
+
+// More neighbours than the model keeps (32) is an error at its pointer, not the model's exception
+// when the run starts (exit 1; found by the run fuzzer with 10000); 32 itself runs.
+TEST(ScenarioRejects, MoreNeighboursThanTheModelKeeps) {
+  json j = base();
+  j["model"] = {{"parameters", {{"neighbours", 33}}}};
+  EXPECT_TRUE(contains_text(rejected(j, "/model/parameters/neighbours"), "[0, 32]"));
+  j["model"] = {{"parameters", {{"neighbours", 32}}}, {"max_time_s", 1}};
+  RunOptions options;
+  EXPECT_NO_THROW(simulate(build_world(parse_scenario(j.dump(), kFile)), options));
 }
 
 TEST(ScenarioRejects, NumbersOutOfRange) {
