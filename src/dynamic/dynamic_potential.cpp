@@ -43,7 +43,7 @@ void DynamicPotential::update(const AgentsView& agents, int destination_area) {
     const double free_speed = agents.v0[k] * setup_->stairs.speed_factor(p, -1.0 * grad);
     const double extra = occupied_slowness(agents.velocity[k], free_speed, grad, settings) - 1.0;
     bodies_.push_back({p, agents.radius[k], extra});
-    v0_sum += agents.v0[k];
+    if (queue_) v0_sum += agents.v0[k];  // the capacity estimate's mean free speed
   }
   crowd_.apply(bodies_, setup_->base_slowness, slowness_);
   const int n = setup_->grid.spec.size();
