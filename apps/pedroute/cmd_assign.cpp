@@ -36,6 +36,41 @@ std::string noise_text(double significant_gap, double noise_floor) {
 
 }  // namespace
 
+namespace {
+
+// The printout of one start: the stop, every class's shares, overall mean and gaps, and a warning
+// where the noise floor is far above the tolerance.
+void print_assignment(const WorldAssignment& a, const std::string& tag, const std::vector<DemandGroup>& demand,
+                      double gap_tolerance) {
+  const ClassAssignmentResult& res = a.result;
+  const std::vector<ClassLabel> labels = class_labels(a.classes, demand);
+  const ClassIterationRecord& last = res.iterations.back();
+  fmt::print("{} ({}): {} after {} iterations ({} runs)", method_name(res.method), tag,
+             res.converged ? "converged" : "stopped", res.iterations.size(), last.runs);
+  if (labels.size() > 1) {
+    fmt::print(", {} classes; relative gap {:.4f}{}, overall mean {:.1f} s\n", labels.size(), last.relative_gap,
+               noise_text(last.significant_gap, last.noise_floor), last.overall_mean_s);
+  }
+  for (std::size_t c = 0; c < labels.size(); ++c) {
+    const IterationRecord& it = last.classes[c];
+    if (labels.size() > 1)
+      fmt::print("  {} ({}, {} pedestrians{}):", labels[c].key, labels[c].group, a.classes.list[c].pedestrians,
+                 std::isfinite(labels[c].start_s) ? fmt::format(", [{:g}, {:g}) s", labels[c].start_s, labels[c].end_s) : "");
+    else
+      fmt::print(";");
+    fmt::print(" shares");
+    for (std::size_t r = 0; r < labels[c].route_names.size(); ++r)
+      fmt::print(" {}={:.3f}", labels[c].route_names[r], res.final_shares[c][r]);
+    fmt::print("; overall mean {:.1f} s, relative gap {:.4f}{}\n", it.overall_mean_s, it.relative_gap,
+               noise_text(it.significant_gap, it.noise_floor));
+  }
+  fmt::print("  stop: {}\n", res.stop_reason);
+  if (const std::string warning = noise_warning(res, gap_tolerance); !warning.empty())
+    fmt::print("  warning: {}\n", warning);
+}
+
+}  // namespace
+
 void add_assign_command(CLI::App& app) {
   struct Args {
     std::string scenario, out, method, init = "both";
@@ -102,31 +137,7 @@ void add_assign_command(CLI::App& app) {
       });
       progress.finish();
       write_class_assignment_files(out, tag, a, demand);
-      const ClassAssignmentResult& res = a.result;
-      const std::vector<ClassLabel> labels = class_labels(a.classes, demand);
-      const ClassIterationRecord& last = res.iterations.back();
-      fmt::print("{} ({}): {} after {} iterations ({} runs)", method_name(res.method), tag,
-                 res.converged ? "converged" : "stopped", res.iterations.size(), last.runs);
-      if (labels.size() > 1) {
-        fmt::print(", {} classes; relative gap {:.4f}{}, overall mean {:.1f} s\n", labels.size(), last.relative_gap,
-                   noise_text(last.significant_gap, last.noise_floor), last.overall_mean_s);
-      }
-      for (std::size_t c = 0; c < labels.size(); ++c) {
-        const IterationRecord& it = last.classes[c];
-        if (labels.size() > 1)
-          fmt::print("  {} ({}, {} pedestrians{}):", labels[c].key, labels[c].group, a.classes.list[c].pedestrians,
-                     std::isfinite(labels[c].start_s) ? fmt::format(", [{:g}, {:g}) s", labels[c].start_s, labels[c].end_s) : "");
-        else
-          fmt::print(";");
-        fmt::print(" shares");
-        for (std::size_t r = 0; r < labels[c].route_names.size(); ++r)
-          fmt::print(" {}={:.3f}", labels[c].route_names[r], res.final_shares[c][r]);
-        fmt::print("; overall mean {:.1f} s, relative gap {:.4f}{}\n", it.overall_mean_s, it.relative_gap,
-                   noise_text(it.significant_gap, it.noise_floor));
-      }
-      fmt::print("  stop: {}\n", res.stop_reason);
-      if (const std::string warning = noise_warning(res, settings.gap_tolerance); !warning.empty())
-        fmt::print("  warning: {}\n", warning);
+      print_assignment(a, tag, demand, settings.gap_tolerance);
       results.emplace(tag, std::move(a));
     }
     std::vector<ConvergencePanel> panels;
